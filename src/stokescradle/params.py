@@ -1,0 +1,211 @@
+"""Parameters: the dimensionless collision (validated at the boundary) and SI sphere/liquid sets.
+
+A :class:`Collision` carries the dimensionless groups of §4: St = m v1_0 / (6 pi mu a**2), the
+rebound criterion (h_min, Pg, c_e), e_dry, the 2-3 film hf23, the initial 2-3 gap h23_0 and the
+air gap d23 (Eq. 2.5d: h23_0 = d23 + hf23 unless given), and whether the 2-3 pair starts as the
+glued doublet of §6.4.
+
+A :class:`Physical` set is in SI units.  As in §4 and §6.4, ``a`` and ``m`` in the paper's
+formulas are the REDUCED radius and mass of a pair of equal spheres: a = radius / 2, m = mass / 2
+(the paper's a = 0.00635 m is half the 12.7 mm sphere radius).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+
+from .contact import Rebound
+
+
+def _check(name: str, value, ok: bool, allowed: str):
+    if not ok:
+        raise ValueError(f"{name} = {value!r} is out of range: {name} must be {allowed}")
+
+
+def _finite(name, value):
+    try:
+        value = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} = {value!r} is not a number") from None
+    _check(name, value, math.isfinite(value), "finite")
+    return value
+
+
+@dataclass(frozen=True)
+class Collision:
+    """One three-sphere collision in dimensionless form (§4).
+
+    Give exactly one of ``h_min`` (roughness, Eq. 6.2), ``Pg`` (glass transition, Eq. 6.7) or
+    ``c_e`` (elastohydrodynamic, Eq. 6.3); to combine several, pass ``rebound="largest"`` and the
+    largest critical gap applies (§6.3).
+    """
+
+    St: float
+    e_dry: float = 1.0
+    h_min: float | None = None
+    Pg: float | None = None
+    c_e: float | None = None
+    hf23: float = 1.0
+    d23: float = 0.0
+    h23_0: float | None = None
+    doublet: bool = False
+    rebound: str = "single"
+    criterion: Rebound = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self):
+        St = _finite("St", self.St)
+        _check("St", St, St > 0, "> 0")
+        e = _finite("e_dry", self.e_dry)
+        _check("e_dry", e, 0 < e <= 1, "in (0, 1]")
+        given = {k: getattr(self, k) for k in ("h_min", "Pg", "c_e") if getattr(self, k) is not None}
+        if self.rebound not in ("single", "largest"):
+            raise ValueError(f"rebound = {self.rebound!r} is out of range: rebound must be 'single' or 'largest'")
+        if not given:
+            raise ValueError("h_min/Pg: give a rebound criterion: h_min in (0, 1), or Pg > 0 (or c_e > 0)")
+        if len(given) > 1 and self.rebound != "largest":
+            raise ValueError(f"h_min/Pg: give only one of {sorted(given)}, or rebound='largest' to "
+                             "apply the largest critical gap of §6.3")
+        vals = {}
+        for k, v in given.items():
+            v = _finite(k, v)
+            if k == "h_min":
+                _check(k, v, 0 < v < 1, "in (0, 1)")
+            else:
+                _check(k, v, v > 0, "> 0")
+            vals[k] = v
+        hf23 = _finite("hf23", self.hf23)
+        _check("hf23", hf23, hf23 > 0, "> 0")
+        d23 = _finite("d23", self.d23)
+        _check("d23", d23, d23 >= 0, ">= 0")
+        h23_0 = d23 + hf23 if self.h23_0 is None else _finite("h23_0", self.h23_0)
+        _check("h23_0", h23_0, h23_0 > 0, "> 0")
+        crit = Rebound(**vals)
+        if "h_min" in vals and h23_0 <= vals["h_min"] and not self.doublet:
+            raise ValueError(f"h23_0 = {h23_0!r} is out of range: h23_0 must be > h_min = {vals['h_min']!r}")
+        for k, v in dict(St=St, e_dry=e, hf23=hf23, d23=d23, h23_0=h23_0, doublet=bool(self.doublet), **vals).items():
+            object.__setattr__(self, k, v)
+        object.__setattr__(self, "criterion", crit)
+
+    def with_(self, **changes) -> "Collision":
+        return replace(self, **changes)
+
+
+@dataclass(frozen=True)
+class Physical:
+    """Spheres and liquid in SI units; :meth:`collision` gives the dimensionless groups.
+
+    radius, mass: of ONE sphere (m, kg); or density (kg/m3) instead of mass.  h12_0: combined
+    1-2 film (m); hf23: combined final 2-3 film (m, default h12_0); h23_0: initial 2-3 gap (m,
+    default d23 + hf23); viscosity mu (Pa s); v1_0 impact speed (m/s).  Rebound criteria, each
+    optional: roughness h_b (m); Young's modulus E (Pa) and Poisson ratio nu (for h_e); glass
+    transition pressure p_gt (Pa).  With several, the largest critical gap applies (§6.3).
+    """
+
+    radius: float
+    viscosity: float
+    h12_0: float
+    v1_0: float = 1.0
+    e_dry: float = 1.0
+    mass: float | None = None
+    density: float | None = None
+    hf23: float | None = None
+    h23_0: float | None = None
+    d23: float = 0.0
+    E: float | None = None
+    nu: float | None = None
+    p_gt: float | None = None
+    h_b: float | None = None
+    doublet: bool = False
+
+    def __post_init__(self):
+        for k in ("radius", "viscosity", "h12_0", "v1_0"):
+            v = _finite(k, getattr(self, k))
+            _check(k, v, v > 0, "> 0 (SI units)")
+        if (self.mass is None) == (self.density is None):
+            raise ValueError("mass/density: give exactly one of mass (kg, one sphere) or density (kg/m3)")
+        for k in ("mass", "density", "hf23", "h23_0", "E", "p_gt", "h_b"):
+            v = getattr(self, k)
+            if v is not None:
+                _check(k, v, _finite(k, v) > 0, "> 0 (SI units)")
+        if (self.E is None) != (self.nu is None):
+            raise ValueError("E/nu: give both Young's modulus E and Poisson ratio nu, or neither")
+        if self.nu is not None:
+            _check("nu", self.nu, -1 < self.nu < 0.5, "in (-1, 0.5)")
+        if self.E is None and self.p_gt is None and self.h_b is None:
+            raise ValueError("h_b/p_gt/E: give at least one rebound criterion (roughness h_b, "
+                             "glass-transition pressure p_gt, or E and nu)")
+
+    # reduced quantities of a pair of equal spheres (§4)
+    @property
+    def a(self) -> float:
+        return self.radius / 2.0
+
+    @property
+    def m(self) -> float:
+        mass = self.mass if self.mass is not None else self.density * 4.0 / 3.0 * math.pi * self.radius ** 3
+        return mass / 2.0
+
+    @property
+    def St(self) -> float:
+        """St = m v1_0 / (6 pi mu a**2), §4."""
+        return self.m * self.v1_0 / (6.0 * math.pi * self.viscosity * self.a ** 2)
+
+    def h_g(self, v_r: float) -> float:
+        """Eq. (6.4): glass-transition gap (m) at relative speed v_r."""
+        return math.sqrt(3.0 * self.viscosity * self.a * v_r / self.p_gt)
+
+    def h_e(self, v_r: float) -> float:
+        """Eq. (6.3): elastohydrodynamic gap (m), theta = 2 (1 - nu**2) / (pi E)."""
+        theta = 2.0 * (1.0 - self.nu ** 2) / (math.pi * self.E)
+        return (3.0 * math.pi * theta * self.viscosity * self.a ** 1.5 * v_r / math.sqrt(2.0)) ** 0.4
+
+    @property
+    def Pg(self) -> float:
+        """Eq. (6.7): Pg = p_gt h12_0**2 / (3 mu a v1_0)."""
+        return self.p_gt * self.h12_0 ** 2 / (3.0 * self.viscosity * self.a * self.v1_0)
+
+    @property
+    def Pg_ref(self) -> float:
+        """Pg St = m p_gt h12_0**2 / (18 pi mu**2 a**3), independent of v1_0 (§6.4)."""
+        return self.Pg * self.St
+
+    def collision(self, criteria: tuple[str, ...] = ("roughness", "glass", "ehd")) -> Collision:
+        """Dimensionless :class:`Collision`; ``criteria`` selects which available criteria apply."""
+        unknown = set(criteria) - {"roughness", "glass", "ehd"}
+        if unknown:
+            raise ValueError(f"criteria = {sorted(unknown)!r} is out of range: criteria must be among "
+                             "'roughness', 'glass', 'ehd'")
+        crit = {}
+        if "roughness" in criteria and self.h_b is not None:
+            crit["h_min"] = self.h_b / self.h12_0
+        if "glass" in criteria and self.p_gt is not None:
+            crit["Pg"] = self.Pg
+        if "ehd" in criteria and self.E is not None:
+            crit["c_e"] = self.h_e(self.v1_0) / self.h12_0
+        hf23 = (self.hf23 if self.hf23 is not None else self.h12_0) / self.h12_0
+        h23_0 = None if self.h23_0 is None else self.h23_0 / self.h12_0
+        return Collision(St=self.St, e_dry=self.e_dry, hf23=hf23, d23=self.d23 / self.h12_0,
+                         h23_0=h23_0, doublet=self.doublet,
+                         rebound="largest" if len(crit) > 1 else "single", **crit)
+
+    def at_St(self, St: float) -> "Physical":
+        """The same spheres and liquid with v1_0 chosen so that the Stokes number is ``St``."""
+        return replace(self, v1_0=self.v1_0 * St / self.St)
+
+
+_SS = dict(radius=0.0127, mass=2 * 0.0336, e_dry=0.90, E=1.93e11, nu=0.35)
+_CR = dict(radius=0.0127, mass=2 * 0.0328, e_dry=0.99, E=2.03e11, nu=0.28)
+
+#: The experiment sets of §6.4 (Donahue et al. 2010b) and the §6.3 example.  v1_0 is a placeholder:
+#: use :meth:`Physical.at_St`.  Figure 18's p_gt is not stated; 21 MPa is the two-sphere fit for
+#: the same 5.1 Pa s oil (figure 16), by analogy with figure 17 taking 26 MPa for the 12 Pa s oil.
+PRESETS: dict[str, Physical] = {
+    "fig16-stainless": Physical(**_SS, viscosity=12.0, h12_0=294e-6, p_gt=26e6),
+    "fig16-chrome": Physical(**_CR, viscosity=5.1, h12_0=180e-6, p_gt=21e6),
+    "fig17-chrome": Physical(**_CR, viscosity=12.0, h12_0=412e-6, hf23=1534e-6, h23_0=10e-6,
+                             p_gt=26e6, doublet=True),
+    "fig18-chrome": Physical(**_CR, viscosity=5.1, h12_0=280e-6, hf23=1106e-6, h23_0=10e-6,
+                             p_gt=21e6, doublet=True),
+    "sec63-donahue": Physical(radius=0.0127, mass=2 * 0.0336, viscosity=12.0, h12_0=294e-6, v1_0=0.5,
+                              e_dry=0.90, E=1.93e11, nu=0.35, p_gt=500e6, h_b=1e-6),
+}
