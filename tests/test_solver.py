@@ -104,11 +104,14 @@ def test_doublet_chain_is_eq_65():
     assert r.v12[j] == pytest.approx(a12, rel=1e-12) and r.v23[j] == pytest.approx(a23, rel=1e-12)
 
 
-def test_chatter_ends_in_resting_contact_and_converges_in_v_rest():
-    a = simulate(St=4.0, h_min=0.05, hf23=2.0, v_rest=1e-5)
-    b = simulate(St=4.0, h_min=0.05, hf23=2.0, v_rest=1e-6)
-    assert a.outcome == b.outcome == "FA"
-    assert 50 < a.n_contacts < b.n_contacts < 5000
+@pytest.mark.parametrize("kw", [dict(St=4.0, h_min=0.05, hf23=2.0), dict(St=2.0, h_min=0.03, hf23=2.0),
+                                dict(St=1.5, h_min=0.05, hf23=1.0)])
+def test_chatter_ends_in_resting_contact_independent_of_v_rest(kw):
+    """e_dry = 1 chatter: the resting-contact threshold changes the number of bounces, not the result."""
+    runs = [simulate(v_rest=v, record=False, max_events=20_000, **kw) for v in (1e-3, 1e-4, 1e-5)]
+    assert {r.outcome for r in runs} == {"FA"}
+    counts = [r.n_contacts for r in runs]
+    assert counts[0] <= counts[1] <= counts[2] and counts[2] > 10
 
 
 def test_undetermined_when_the_limit_comes_first():

@@ -138,8 +138,8 @@ def branch_catch_up(St, h_min, e_dry=1.0, hf23=1.0):
     """Eq. (5.21): d23 below which sphere 1 catches the 2-3 pair before that pair separates.
 
     d23 = hf23 t_s* (r - 1/2) / (1 - r) + t_s / 2 with r = v1_s / v2_s, t_s* the duration (5.10)
-    of the 2-3 collision in its own units (St*, h_min*).  NaN where the 2-3 pair does not separate
-    or either pair stays agglomerated.
+    of the 2-3 collision in its own units (St*, h_min*).  NaN where the 2-3 pair does not separate,
+    either pair stays agglomerated, or r <= 1/2 (no catch-up at any gap).
     """
     St = np.asarray(St, float)
     v1s, v2s, _ = sphere_velocities(St, h_min, e_dry)
@@ -148,6 +148,7 @@ def branch_catch_up(St, h_min, e_dry=1.0, hf23=1.0):
     hm_star = np.asarray(h_min, float) / hf23
     ts_star = np.where(ok, t_s(np.where(ok, st_star, 1e300), hm_star, e_dry), np.nan)
     r = v1s / v2s
+    ok &= r > 0.5           # otherwise sphere 1 never catches the 2-3 pair (5.14): no branch
     return np.where(ok, hf23 * ts_star * (r - 0.5) / (1.0 - r) + t_s(St, h_min, e_dry) / 2.0, np.nan)
 
 

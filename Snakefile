@@ -1,0 +1,19 @@
+# stokescradle: every figure of Davis (2019) and the check of the paper's quoted numbers.
+from pathlib import Path
+from snakemake.utils import validate
+
+configfile: "config/config.yaml"
+validate(config, "workflow/schemas/config.schema.yaml")
+
+FIGS = [f"fig{n:02d}" for n in range(3, 19)]
+PACKAGE = sorted(str(p) for p in Path("src/stokescradle").glob("*.py") if p.name not in ("cli.py", "__main__.py"))
+
+include: "workflow/rules/figures.smk"
+include: "workflow/rules/check.smk"
+
+rule all:
+    input:
+        expand("figures/{fig}.{ext}", fig=FIGS, ext=["csv", "pdf", "json"]),
+        "figures/paper_check.csv",
+        "figures/paper_check.md",
+        "figures/paper_method_scan.csv",

@@ -1,0 +1,115 @@
+# Parameters of every figure, from its caption and text (Davis 2019).  Dimensionless unless named.
+solver: {rtol: 1.0e-10, atol: 1.0e-12, v_rest: 1.0e-4}
+paper_method: {dt: 0.005, T: 20.0}     # fixed-step RK2 (§4): step and final time used by the check
+
+figures:
+  fig03:
+    kind: gaptime
+    caption: "Figure 3. Gaps against time, simultaneous collision, e_dry = 1, hf23 = h23_0 = 1, h_min = 0.05."
+    t_max: 8.0
+    scenes: [{St: 4.0, h_min: 0.05, e_dry: 1.0, hf23: 1.0}, {St: 8.0, h_min: 0.05, e_dry: 1.0, hf23: 1.0}]
+  fig04:
+    kind: gaptime
+    caption: "Figure 4. Gaps against time, simultaneous collision, e_dry = 1, hf23 = h23_0 = 2, h_min = 0.05."
+    t_max: 10.0
+    scenes: [{St: 4.0, h_min: 0.05, e_dry: 1.0, hf23: 2.0}, {St: 5.0, h_min: 0.05, e_dry: 1.0, hf23: 2.0},
+             {St: 8.0, h_min: 0.05, e_dry: 1.0, hf23: 2.0}]
+  fig05:
+    kind: restitution
+    caption: "Figure 5. Wet restitution coefficients against St for the conditions of figure 3."
+    St: {start: 1.0, stop: 12.0, num: 45}
+    xtol: 1.0e-4
+    scene: {h_min: 0.05, e_dry: 1.0, hf23: 1.0}
+    curves: [{label: "hf23 = 1"}]
+  fig06:
+    kind: restitution
+    caption: "Figure 6. As figure 5 for hf23 = 2; dotted: e12 when the 1-2 pair first separates; shaded: it separates, then re-agglomerates."
+    St: {start: 1.0, stop: 12.0, num: 45}
+    xtol: 1.0e-4
+    show_e12_s: true
+    scene: {h_min: 0.05, e_dry: 1.0, hf23: 2.0}
+    curves: [{label: "hf23 = 2"}]
+  fig07:
+    kind: restitution
+    caption: "Figure 7. Wet restitution coefficients against St, simultaneous, equal films, e_dry = 1, several h_min."
+    St: {start: 1.0, stop: 20.0, num: 39}
+    xtol: 1.0e-3
+    scene: {e_dry: 1.0, hf23: 1.0}
+    curves: [{h_min: 0.005, label: "h_min = 0.005"}, {h_min: 0.01, label: "h_min = 0.01"},
+             {h_min: 0.02, label: "h_min = 0.02"}, {h_min: 0.05, label: "h_min = 0.05"},
+             {h_min: 0.1, label: "h_min = 0.1"}]
+  fig08:
+    kind: map
+    caption: "Figure 8. Outcome map, St against h_min, simultaneous collision, hf23 = h23_0 = 2, e_dry = 1."
+    St: {start: 2.0, stop: 12.0, num: 21}
+    xtol: 1.0e-3
+    y: {name: h_min, start: 0.01, stop: 0.1, num: 10}
+    scene: {e_dry: 1.0, hf23: 2.0}
+  fig09:
+    kind: gaptime
+    caption: "Figure 9. Gaps against time, sequential collision with air gap d23 = 1, e_dry = 1, equal films, h_min = 0.05."
+    t_max: 10.0
+    scenes: [{St: 4.0, h_min: 0.05, e_dry: 1.0, d23: 1.0}, {St: 8.0, h_min: 0.05, e_dry: 1.0, d23: 1.0}]
+  fig10:
+    kind: closed_times
+    caption: "Figure 10. Contact and separation times (5.6), (5.10) against St/St_s, e_dry = 1 (closed form)."
+    St_over_St_s: {start: 0.52, stop: 5.0, num: 300}
+    h_min: [0.005, 0.01, 0.02, 0.05, 0.1]
+  fig11:
+    kind: closed_restitution
+    caption: "Figure 11. e12 (5.11, solid) and e23 (5.20c, dashed) against St/St_s, pairwise, equal films (closed form)."
+    St_over_St_s: {start: 1.0, stop: 10.0, num: 400}
+    h_min: 0.05
+    e_dry: [0.5, 0.7, 0.9, 1.0]
+  fig12:
+    kind: closed_regimes
+    caption: "Figure 12. Regime map: d23 against St/St_s; solid (5.12), dashed (5.21); h_min = 0.05, equal films."
+    St_over_St_s: {start: 1.0005, stop: 4.0, num: 600}
+    h_min: 0.05
+    e_dry: [1.0, 0.9, 0.7, 0.5]
+    d23_max: 6.0
+  fig13:
+    kind: gaptime
+    caption: "Figure 13. Gaps against time, d23 = 3, e_dry = 0.5, h_min = 0.05, equal films; line h = 1: separation."
+    t_max: 20.0
+    scenes: [{St: 6.0, h_min: 0.05, e_dry: 0.5, d23: 3.0}, {St: 8.0, h_min: 0.05, e_dry: 0.5, d23: 3.0},
+             {St: 10.0, h_min: 0.05, e_dry: 0.5, d23: 3.0}, {St: 12.0, h_min: 0.05, e_dry: 0.5, d23: 3.0},
+             {St: 16.0, h_min: 0.05, e_dry: 0.5, d23: 3.0}]
+  fig14:
+    kind: map
+    caption: "Figure 14. Outcome map, St against d23, e_dry = 0.9, h_min = 0.05, equal films."
+    St: {start: 3.0, stop: 10.0, num: 15}
+    xtol: 1.0e-3
+    y: {name: d23, start: 0.0, stop: 4.0, num: 11}
+    scene: {h_min: 0.05, e_dry: 0.9, hf23: 1.0}
+  fig15:
+    kind: map
+    caption: "Figure 15. Outcome map, St against d23, e_dry = 0.9, h_min = 0.05, hf23 = 2."
+    St: {start: 3.0, stop: 10.0, num: 15}
+    xtol: 1.0e-3
+    y: {name: d23, start: 0.0, stop: 4.0, num: 11}
+    scene: {h_min: 0.05, e_dry: 0.9, hf23: 2.0}
+  fig16:
+    kind: glass
+    caption: "Figure 16. Two-sphere e against St: glass-transition criterion (solid), h_min fixed at its St_s value (dashed). Experimental points are not in the text."
+    St: {start: 0.5, stop: 12.0, num: 300}
+    presets: [fig16-stainless, fig16-chrome]
+  fig17:
+    kind: restitution
+    caption: "Figure 17. Three chrome-steel spheres, 12 Pa s oil, doublet model, glass criterion; h23_0 = 10 um (thick) and 20 um (thin). Experimental points are not in the text."
+    St: {start: 0.5, stop: 8.0, num: 31}
+    xtol: 1.0e-3
+    experiments_note: true
+    curves: [{preset: fig17-chrome, h23_0_um: 10.0, label: "h23_0 = 10 um"},
+             {preset: fig17-chrome, h23_0_um: 20.0, label: "h23_0 = 20 um"}]
+  fig18:
+    kind: restitution
+    caption: "Figure 18. Three chrome-steel spheres, 5.1 Pa s oil, doublet model, glass criterion (p_gt = 21 MPa); h23_0 = 10 um and 20 um. Experimental points are not in the text."
+    St: {start: 0.5, stop: 8.0, num: 31}
+    xtol: 1.0e-3
+    experiments_note: true
+    curves: [{preset: fig18-chrome, h23_0_um: 10.0, label: "h23_0 = 10 um"},
+             {preset: fig18-chrome, h23_0_um: 20.0, label: "h23_0 = 20 um"}]
+
+# the step sizes and final times searched for the pair that best explains the paper's numbers
+paper_method_scan: {dt: [0.0025, 0.005, 0.01], T: [10.0, 20.0, 40.0]}

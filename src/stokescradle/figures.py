@@ -1,0 +1,121 @@
+"""Tables behind the paper's figures: one function per kind of figure, each returning a tidy
+DataFrame (one row a point, columns named after the paper's symbols).  No plotting here.
+
+Kinds: ``gaptime`` (figures 3, 4, 9, 13), ``restitution`` (5, 6, 7, 17, 18: e12, e23, e12_s against
+St with bisected outcome boundaries), ``map`` (8, 14, 15: outcome segments along grid lines),
+``closed_times`` (10), ``closed_restitution`` (11), ``closed_regimes`` (12) and ``glass`` (16).
+Pairwise figures use the closed forms of §5.2 only; only three-body scenes integrate (4.1).
+"""
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from . import pairwise as pw
+from .outcome import simulate
+from .params import PRESETS
+from .sweep import outcome_map, sweep_St
+
+
+def grid(spec):
+    return np.linspace(spec["start"], spec["stop"], int(spec["num"]))
+
+
+def scene_kwargs(scene: dict, solver: dict) -> dict:
+    """simulate() keywords of a config scene; a ``preset`` expands to its dimensionless groups."""
+    kw = dict(scene)
+    name = kw.pop("preset", None)
+    kw.pop("label", None)
+    if name is not None:
+        ph = PRESETS[name]
+        if "h23_0_um" in kw:
+            kw["h23_0"] = kw.pop("h23_0_um") * 1e-6 / ph.h12_0
+        c = ph.collision(criteria=("glass",))
+        kw = dict(dict(Pg_ref=ph.Pg_ref, e_dry=ph.e_dry, hf23=c.hf23, doublet=ph.doublet,
+                       h23_0=c.h23_0), **kw)
+    return dict(kw, rtol=solver["rtol"], atol=solver["atol"], v_rest=solver["v_rest"])
+
+
+def gaptime(cfg, solver):
+    rows = []
+    for sc in cfg["scenes"]:
+        kw = scene_kwargs(sc, solver)
+        r = simulate(t_out=cfg["t_max"], **kw)
+        keep = r.t <= cfg["t_max"]
+        rows.append(pd.DataFrame(dict(St=sc["St"], t=r.t[keep], h12=r.h12[keep], h23=r.h23[keep],
+                                      v12=r.v12[keep], v23=r.v23[keep], outcome=r.outcome)))
+    return pd.concat(rows, ignore_index=True)
+
+
+def restitution(cfg, solver, label="sweep"):
+    tables = []
+    for i, curve in enumerate(cfg["curves"]):
+        kw = scene_kwargs(dict(cfg.get("scene", {}), **curve), solver)
+        pts, _ = sweep_St(grid(cfg["St"]), xtol=cfg["xtol"], label=f"{label}:{i}", **kw)
+        pts.insert(0, "curve", curve.get("label", str(i)))
+        tables.append(pts)
+    return pd.concat(tables, ignore_index=True)
+
+
+def outcome_segments(cfg, solver, label="map"):
+    kw = scene_kwargs(cfg["scene"], solver)
+    segs, _ = outcome_map(grid(cfg["St"]), cfg["y"]["name"], grid(cfg["y"]), xtol=cfg["xtol"],
+                          label=label, **kw)
+    return segs
+
+
+def closed_times(cfg):
+    x = grid(cfg["St_over_St_s"])
+    rows = []
+    for hm in cfg["h_min"]:
+        sts = float(pw.St_s(hm, 1.0))
+        rows.append(pd.DataFrame(dict(h_min=hm, St_over_St_s=x, St=x * sts,
+                                      t_c=pw.t_c(x * sts, hm), t_s=pw.t_s(x * sts, hm, 1.0))))
+    return pd.concat(rows, ignore_index=True)
+
+
+def closed_restitution(cfg):
+    x = grid(cfg["St_over_St_s"])
+    hm = cfg["h_min"]
+    rows = []
+    for e in cfg["e_dry"]:
+        St = x * float(pw.St_s(hm, e))
+        rows.append(pd.DataFrame(dict(e_dry=e, St_over_St_s=x, e12=pw.e12(St, hm, e),
+                                      e23=pw.e23(St, hm, e, 1.0))))
+    return pd.concat(rows, ignore_index=True)
+
+
+def closed_regimes(cfg):
+    x = grid(cfg["St_over_St_s"])
+    hm = cfg["h_min"]
+    rows = []
+    for e in cfg["e_dry"]:
+        St = x * float(pw.St_s(hm, e))
+        rows.append(pd.DataFrame(dict(e_dry=e, St_over_St_s=x,
+                                      d23_branch_512=pw.branch_separated(St, hm, e),
+                                      d23_branch_521=pw.branch_catch_up(St, hm, e, 1.0))))
+    return pd.concat(rows, ignore_index=True)
+
+
+def glass(cfg):
+    St = grid(cfg["St"])
+    rows = []
+    for name in cfg["presets"]:
+        ph = PRESETS[name]
+        sts, hc = pw.glass_St_s(ph.Pg_ref, ph.e_dry)
+        rows.append(pd.DataFrame(dict(preset=name, St=St, St_s=float(sts), h_min_at_St_s=float(hc),
+                                      e12_glass=pw.glass_e12(St, ph.Pg_ref / St, ph.e_dry),
+                                      e12_fixed=pw.e12(St, float(hc), ph.e_dry))))
+    return pd.concat(rows, ignore_index=True)
+
+
+def table(cfg, solver, label):
+    kind = cfg["kind"]
+    if kind == "gaptime":
+        return gaptime(cfg, solver)
+    if kind == "restitution":
+        return restitution(cfg, solver, label)
+    if kind == "map":
+        return outcome_segments(cfg, solver, label)
+    return {"closed_times": closed_times, "closed_restitution": closed_restitution,
+            "closed_regimes": closed_regimes, "glass": glass}[kind](cfg)

@@ -1,0 +1,71 @@
+"""The pieces the workflow relies on: config validation, verdict logic, deterministic outputs."""
+import copy
+import hashlib
+import pathlib
+
+import pytest
+import yaml
+
+from stokescradle import check
+from stokescradle.io import write_csv, write_figure
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+CONFIG = yaml.safe_load((ROOT / "config/config.yaml").read_text())
+
+
+def _validate(cfg):
+    from snakemake.utils import validate
+    validate(cfg, str(ROOT / "workflow/schemas/config.schema.yaml"))
+
+
+def test_config_is_valid():
+    _validate(copy.deepcopy(CONFIG))
+
+
+@pytest.mark.parametrize("path,value", [(("solver", "rtol"), -1.0), (("figures", "fig05", "scene", "h_min"), 1.5),
+                                        (("figures", "fig13", "scenes", 0, "e_dry"), 0.0),
+                                        (("figures", "fig08", "St", "num"), 1)])
+def test_malformed_config_is_rejected_naming_the_value(path, value):
+    cfg = copy.deepcopy(CONFIG)
+    node = cfg
+    for k in path[:-1]:
+        node = node[k]
+    node[path[-1]] = value
+    with pytest.raises(Exception) as err:
+        _validate(cfg)
+    assert str(path[-1]) in str(err.value)
+
+
+def test_verdicts():
+    solver = CONFIG["solver"]
+    pm = dict(dt=0.005, T=20.0)
+    entries = [dict(id="a", source="s", quoted=4.78, tolerance=0.005, expect="reproduced",
+                    how=dict(kind="closed", expr="St_s", args=dict(h_min=0.05, e_dry=0.5))),
+               dict(id="b", source="s", quoted=4.79, tolerance=0.005, expect="not_reproduced",
+                    how=dict(kind="closed", expr="St_s", args=dict(h_min=0.05, e_dry=0.5))),
+               dict(id="c", source="s", quoted=4.31, tolerance=0.005, expect="paper_method_only",
+                    how=dict(kind="event", scene=dict(St=4.0, h_min=0.05, d23=1.0), pair="23", event="contact"))]
+    df = check.run_check(entries, solver, pm)
+    assert list(df["verdict"]) == ["reproduced", "not_reproduced", "paper_method_only"]
+    assert "differs from the quoted value" in df["note"].iloc[2]
+
+
+def test_figure_outputs_are_byte_identical(tmp_path):
+    cfg = dict(CONFIG["figures"]["fig03"])
+    digests = []
+    for k in range(2):
+        paths = [tmp_path / f"f{k}.{x}" for x in ("csv", "json", "pdf")]
+        write_figure("fig03", cfg, CONFIG["solver"], *map(str, paths))
+        digests.append([hashlib.sha256(p.read_bytes()).hexdigest() for p in paths])
+    assert digests[0] == digests[1]
+    assert b"CreationDate" not in (tmp_path / "f0.pdf").read_bytes()
+
+
+def test_failed_write_leaves_no_file(tmp_path):
+    class Boom:
+        def to_csv(self, *a, **k):
+            raise RuntimeError("boom")
+    target = tmp_path / "x.csv"
+    with pytest.raises(RuntimeError):
+        write_csv(Boom(), str(target))
+    assert not target.exists() and not list(tmp_path.iterdir())
