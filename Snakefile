@@ -5,9 +5,10 @@ from snakemake.utils import validate
 configfile: "config/config.yaml"
 validate(config, "workflow/schemas/config.schema.yaml")
 
-FIGS = [f"fig{n:02d}" for n in range(3, 19)]
-PACKAGE = sorted(str(p) for p in Path("src/stokescradle").glob("*.py") if p.name not in ("cli.py", "__main__.py"))
+report: "workflow/report/workflow.rst"
 
+FIGS = [f"fig{n:02d}" for n in range(3, 19)]
+include: "workflow/rules/common.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/check.smk"
 

@@ -1,6 +1,6 @@
 # Parameters of every figure, from its caption and text (Davis 2019).  Dimensionless unless named.
 solver: {rtol: 1.0e-10, atol: 1.0e-12, v_rest: 1.0e-4}
-paper_method: {dt: 0.005, T: 20.0}     # fixed-step RK2 (§4): step and final time used by the check
+paper_method: {dt: 0.001, T: 20.0}     # fixed-step RK2 (§4): step and final time used by the check
 
 figures:
   fig03:
@@ -112,4 +112,4 @@ figures:
              {preset: fig18-chrome, h23_0_um: 20.0, label: "h23_0 = 20 um"}]
 
 # the step sizes and final times searched for the pair that best explains the paper's numbers
-paper_method_scan: {dt: [0.0025, 0.005, 0.01], T: [10.0, 20.0, 40.0]}
+paper_method_scan: {dt: [0.001, 0.0025, 0.005, 0.01], T: [10.0, 20.0, 40.0]}

@@ -31,7 +31,8 @@
   quoted: 4.41
   tolerance: 0.005
   how: {kind: event, scene: {St: 8.0, h_min: 0.05, e_dry: 1.0, hf23: 1.0}, pair: "23", event: separate}
-  expect: paper_method_only
+  expect: not_reproduced
+  note: "converged 4.3999 (scipy DOP853 at rtol 1e-12 gives 4.39987 independently); the RK2 reading gives 4.43 (dt 0.005), 4.421 (dt 0.001), 4.4008 (dt 5e-4 and below): a fixed-step artefact, but no step of this RK2 reading gives 4.41 together with the other quoted times"
 - id: fig03.St4.outcome
   source: "§5.1, figure 3"
   quoted: FA
@@ -62,13 +63,14 @@
   quoted: FA
   how: {kind: outcome, scene: {St: 5.0, h_min: 0.05, e_dry: 1.0, hf23: 1.0}}
   expect: not_reproduced
-  note: "contradicts figure 5 of the same paper (NC for St > 4.8); both methods give NC"
+  note: "both methods give NC; the paper's own figure 5 puts NC above St = 4.8, so the sentence contradicts the figure (a misprint, or St = 4 was meant)"
 - id: fig05.St_FA_NC
   source: "§5.1, figure 5"
   quoted: 4.8
   tolerance: 0.05
   how: {kind: transition, scene: {h_min: 0.05, e_dry: 1.0, hf23: 1.0}, lo: 4.0, hi: 6.0}
   expect: reproduced
+  note: "converged 4.7554; the RK2 reading stopped at T = 20 gives 4.98"
 - id: fig06.St_FA_RNC
   source: "§5.1, figure 6"
   quoted: 4.8
@@ -80,19 +82,21 @@
   quoted: 6.0
   tolerance: 0.05
   how: {kind: transition, scene: {h_min: 0.05, e_dry: 1.0, hf23: 2.0}, lo: 5.5, hi: 7.0}
-  expect: reproduced
+  expect: not_reproduced
+  note: "converged boundary 6.0716: above it the 2-3 pair leaves its film by the exact escape test (5.3); the RK2 reading stopped at T = 20 gives 6.74 because a slowly separating pair is still inside its film at T"
 - id: fig06.St_temp_sep
   source: "§5.1, figure 6 (lower end of the shaded band)"
   quoted: 4.55
   tolerance: 0.005
   how: {kind: transition, scene: {h_min: 0.05, e_dry: 1.0, hf23: 2.0}, lo: 4.0, hi: 4.75, by: temporary}
-  expect: reproduced
+  expect: paper_method_only
 - id: fig09.St4.t_contact23
   source: "§5.2, figure 9"
   quoted: 4.31
   tolerance: 0.005
   how: {kind: event, scene: {St: 4.0, h_min: 0.05, e_dry: 1.0, d23: 1.0}, pair: "23", event: contact}
   expect: paper_method_only
+  note: "ERRATA: letting the 2-3 force act before the films touch would give about 4.58 instead"
 - id: fig09.St8.t_contact23
   source: "§5.2, figure 9"
   quoted: 3.42
@@ -166,19 +170,22 @@
   quoted: 5.35
   tolerance: 0.005
   how: {kind: transition, scene: {h_min: 0.05, e_dry: 0.9, hf23: 1.0, d23: 3.0}, lo: 4.5, hi: 6.5, by: ultimate}
-  expect: reproduced
+  expect: not_reproduced
+  note: "simulated FA/NC boundary 5.1897 at d23 = 1 to 4 (5.153 at d23 = 0); 5.35 is the upper edge of the window (5.19). With equal films sphere 1 does catch the 2-3 pair for 5.19 < St < 5.35, but the final state is NC, not FA (with hf23 = 2 the FA boundary does sit at the window edge: fig15.St_FA_RNC). Just above the boundary the 2-3 pair drifts back after a time that grows without bound, so runs there need t_max up to 1e6"
 - id: fig15.St_FA_RNC
   source: "§5.4, figure 15 (ultimate outcome, at d23 = 3)"
   quoted: 5.35
   tolerance: 0.005
   how: {kind: transition, scene: {h_min: 0.05, e_dry: 0.9, hf23: 2.0, d23: 3.0}, lo: 4.5, hi: 6.0, by: ultimate}
   expect: reproduced
+  note: "5.3462 for d23 = 0 to 3, equal to the window edge (5.19) to 1e-6; with t_max = 1e4 instead of 1e6 the drift-back runs near the boundary end undetermined and the bisected value falls to 5.3443"
 - id: fig15.St_RNC_FS
   source: "§5.4, figure 15 (ultimate outcome, at d23 = 3)"
   quoted: 6.55
   tolerance: 0.005
   how: {kind: transition, scene: {h_min: 0.05, e_dry: 0.9, hf23: 2.0, d23: 3.0}, lo: 6.0, hi: 7.5, by: ultimate}
-  expect: reproduced
+  expect: not_reproduced
+  note: "converged 6.5691 for every d23 in 0-4 (rounds to 6.57); the RK2 reading stopped at T = 20 finds no FS in the bracket"
 - id: fig15.d23_FS_first
   source: "§5.4, figure 15 (smallest d23 with a full separation before the final state, at St = 5.36)"
   quoted: 1.8
@@ -202,13 +209,15 @@
   quoted: 1.6
   tolerance: 0.05
   how: {kind: transition, scene: {preset: fig17-chrome, h23_0_um: 10.0}, lo: 1.0, hi: 2.5}
-  expect: reproduced
+  expect: not_reproduced
+  note: "converged 1.784, RK2 1.839; the boundary does not depend on h23_0 (1-20 um) and is 1.662 with p_gt = 21 MPa: the quoted 1.6 needs a parameter the text does not give"
 - id: fig17.St_RNC_FS
   source: "§6.4, figure 17 (h23_0 = 10 um)"
   quoted: 3.8
   tolerance: 0.05
   how: {kind: transition, scene: {preset: fig17-chrome, h23_0_um: 10.0}, lo: 3.0, hi: 5.0}
-  expect: reproduced
+  expect: not_reproduced
+  note: "converged 3.704, RK2 4.379; strongly dependent on h23_0: 5.99 (1 um), 3.70 (10 um), 3.03 (20 um); 3.69 with p_gt = 21 MPa"
 - id: sec63.h_e
   source: "§6.3, Eq. (6.3), Donahue et al. (2010b) parameters (um)"
   quoted: 5.0
@@ -221,3 +230,4 @@
   tolerance: 0.5
   how: {kind: closed, expr: h_g, args: {preset: sec63-donahue, v_r: 0.5}}
   expect: not_reproduced
+  note: "(6.4) with the stated numbers gives 15.1 um; 18 um needs v_r = 0.71 m/s, or a = 9.0 mm, or p_gt = 353 MPa (ERRATA)"

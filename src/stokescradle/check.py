@@ -109,7 +109,7 @@ def compute(how, solver, pm, method):
         return _run(kw, method, pm).outcome
     if kind == "transition":
         var, by = how.get("variable", "St"), how.get("by", "outcome")
-        tol = how.get("xtol", 1e-5)
+        tol = how.get("xtol", 1e-5 if method == "converged" else 1e-4)
         f = lambda x: _label(_run(dict(kw, **{var: x}), method, pm), by)
         return _bisect(f, how["lo"], how["hi"], tol)
     raise ValueError(f"how.kind = {kind!r} is not one of event, outcome, transition, closed")
@@ -121,35 +121,62 @@ def _within(value, quoted, tol):
     return isinstance(value, float) and not math.isnan(value) and abs(value - quoted) <= tol * (1 + 1e-12)
 
 
+def _fmt(v):
+    return f"{v:.10g}" if isinstance(v, float) else str(v)
+
+
+def check_entry(e, solver, pm):
+    """One entry: its converged and paper-method values, and the verdict (strings, for the CSV)."""
+    conv = compute(e["how"], solver, pm, "converged")
+    paper = conv if e["how"]["kind"] == "closed" else compute(e["how"], solver, pm, "paper")
+    tol = e.get("tolerance", 0.0)
+    if _within(conv, e["quoted"], tol):
+        verdict = "reproduced"
+    elif _within(paper, e["quoted"], tol):
+        verdict = "paper_method_only"
+    else:
+        verdict = "not_reproduced"
+    note = e.get("note", "")
+    if verdict == "paper_method_only" and not isinstance(conv, str):
+        note = f"converged {conv:.4g} differs from the quoted value by {conv - e['quoted']:+.3g}; {note}"
+    if e["how"]["kind"] == "closed":
+        note = f"closed form; {note}"
+    return dict(id=e["id"], source=e["source"], quoted=_fmt(e["quoted"]), tolerance=_fmt(float(tol)),
+                converged=_fmt(conv), paper_method=_fmt(paper), verdict=verdict, expect=e["expect"],
+                note=note.strip().rstrip(";").strip())
+
+
+def table(rows):
+    return pd.DataFrame(rows, columns=["id", "source", "quoted", "tolerance", "converged",
+                                       "paper_method", "verdict", "expect", "note"])
+
+
+def changed_verdicts(df):
+    return [f"VERDICT CHANGED {r.id}: expected {r.expect}, got {r.verdict} (quoted {r.quoted}, "
+            f"converged {r.converged}, paper method {r.paper_method})"
+            for r in df.itertuples(index=False) if r.verdict != r.expect]
+
+
 def run_check(entries, solver, pm, progress=None):
     rows = []
     for i, e in enumerate(entries):
-        conv = compute(e["how"], solver, pm, "converged")
-        paper = conv if e["how"]["kind"] == "closed" else compute(e["how"], solver, pm, "paper")
-        tol = e.get("tolerance", 0.0)
-        if _within(conv, e["quoted"], tol):
-            verdict = "reproduced"
-        elif _within(paper, e["quoted"], tol):
-            verdict = "paper_method_only"
-        else:
-            verdict = "not_reproduced"
-        note = e.get("note", "")
-        if verdict == "paper_method_only" and not isinstance(conv, str):
-            note = f"converged {conv:.4g} differs from the quoted value by {conv - e['quoted']:+.3g}; " + note
-        rows.append(dict(id=e["id"], source=e["source"], quoted=e["quoted"], tolerance=tol,
-                         converged=conv, paper_method=paper, verdict=verdict, expect=e["expect"],
-                         note=note.strip()))
+        rows.append(check_entry(e, solver, pm))
         if progress:
-            progress(f"{i + 1}/{len(entries)} {e['id']}: {verdict}")
-    return pd.DataFrame(rows)
+            progress(f"{i + 1}/{len(entries)} {e['id']}: {rows[-1]['verdict']}")
+    return table(rows)
 
 
 def to_markdown(df):
     cols = ["id", "source", "quoted", "converged", "paper_method", "verdict", "note"]
-    fmt = lambda v: f"{v:.4g}" if isinstance(v, float) else str(v)
+
+    def cell(c, v):
+        try:
+            return f"{float(v):.5g}" if c in ("converged", "paper_method") else str(v)
+        except ValueError:
+            return str(v)
     lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
     for r in df.itertuples(index=False):
-        lines.append("| " + " | ".join(fmt(getattr(r, c)).replace("|", "/") for c in cols) + " |")
+        lines.append("| " + " | ".join(cell(c, getattr(r, c)).replace("|", "/") for c in cols) + " |")
     return "\n".join(lines) + "\n"
 
 

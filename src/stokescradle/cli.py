@@ -36,7 +36,7 @@ def _parser():
     s.add_argument("--preset", choices=sorted(PRESETS))
     s.add_argument("--rtol", type=float, default=1e-10)
     s.add_argument("--atol", type=float, default=1e-12)
-    s.add_argument("--t-max", dest="t_max", type=float, default=1e4)
+    s.add_argument("--t-max", dest="t_max", type=float, default=1e6)
     s.add_argument("--json", action="store_true", help="print JSON")
     s.add_argument("--arrays", action="store_true", help="include t, h12, h23, v12, v23 in the JSON")
     return ap

@@ -185,7 +185,7 @@ class _Scene:
 
 
 def simulate(St, h_min=None, e_dry=1.0, hf23=1.0, d23=0.0, h23_0=None, doublet=False, *, Pg=None,
-             c_e=None, rebound="single", rtol=1e-10, atol=1e-12, t_max=1e4, max_events=10_000,
+             c_e=None, rebound="single", rtol=1e-10, atol=1e-12, t_max=1e6, max_events=10_000,
              v_rest=1e-4, t_out=None, record=True) -> Result:
     """Simulate one three-sphere collision (dimensionless, §4) to a certified outcome.
 
@@ -201,7 +201,7 @@ def simulate(St, h_min=None, e_dry=1.0, hf23=1.0, d23=0.0, h23_0=None, doublet=F
                v_rest=v_rest, t_out=t_out, record=record)
 
 
-def run(c: Collision, settings: Settings, t_max=1e4, max_events=10_000, v_rest=1e-4, t_out=None,
+def run(c: Collision, settings: Settings, t_max=1e6, max_events=10_000, v_rest=1e-4, t_out=None,
         record=True) -> Result:
     """:func:`simulate` for a validated :class:`Collision`."""
     scene = _Scene(c, v_rest, v_zero=10.0 * (settings.atol + settings.rtol))

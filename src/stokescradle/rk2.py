@@ -3,7 +3,9 @@
 Explicit midpoint rule on (2.4), (4.1) with step ``dt``; a pair whose gap is at or below its
 contact gap after a step while closing collides by (4.3) at that step (the event is not located
 within the step); the run stops at a fixed final time ``T`` and the outcome is read from the
-final state: a pair is separated if its gap is beyond its film and it is not closing.
+final state: a pair is separated if its gap is beyond its film ("both pairs separate beyond their
+liquid layers", §4), with the prefix ``FS/`` if both gaps were beyond their films at some step
+after the first contact and the final state is not FS.
 Films and forces are exactly those of :mod:`stokescradle.outcome`; only the numerics differ.
 """
 from __future__ import annotations
@@ -36,6 +38,7 @@ def simulate_rk2(c: Collision, dt=0.01, T=20.0) -> RK2Result:
     glued = 1 if c.doublet else None
     events = []
     inside = [True, c.h23_0 < hf23]
+    contacted = full_sep = False
 
     def acc(h12, h23, v12, v23):
         a, b = v12 * f_scalar(h12, 1.0), v23 * f_scalar(h23, hf23)
@@ -57,14 +60,19 @@ def simulate_rk2(c: Collision, dt=0.01, T=20.0) -> RK2Result:
             if now != inside[p]:
                 events.append((t, ("12", "23")[p], "touch" if now else "separate"))
                 inside[p] = now
+        full_sep = full_sep or (contacted and not inside[0] and not inside[1])
         for p in (0, 1):
             q = 1 - p
             if v[p] > 0 and (glued == p or h[p] <= crit.h_crit(v[p])):
                 v[p], v[q] = collide(v[p], v[q], e)
                 events.append((t, ("12", "23")[p], "contact"))
+                contacted = True
                 if glued == q:         # the doublet: (4.3) twice, Eq. (6.5)
                     v[q], v[p] = collide(v[q], v[p], e)
                     events.append((t, ("12", "23")[q], "contact"))
                 glued = None
-    sep = tuple(h[p] >= hf[p] and v[p] <= 0 for p in (0, 1))
-    return RK2Result(LABELS[sep], -v[0] if sep[0] else 0.0, -v[1] if sep[1] else 0.0, tuple(events))
+    sep = tuple(h[p] >= hf[p] for p in (0, 1))
+    outcome = LABELS[sep]
+    if full_sep and outcome != "FS":
+        outcome = "FS/" + outcome
+    return RK2Result(outcome, abs(v[0]) if sep[0] else 0.0, abs(v[1]) if sep[1] else 0.0, tuple(events))

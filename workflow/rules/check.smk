@@ -1,24 +1,46 @@
-# The paper check: every quoted number, converged and with the paper's RK2; fails on a changed verdict.
+# The paper check: every quoted number, converged and with the paper's RK2 (one job per entry,
+# gathered into one table); the gather fails the run when a verdict differs from its `expect`.
+import yaml
+
+with open("config/paper_numbers.yaml") as _fh:
+    PAPER_NUMBERS = {e["id"]: e for e in yaml.safe_load(_fh)}
+
+
+rule paper_check_entry:
+    input:
+        script="workflow/scripts/paper_check_entry.py",
+        package=package_sources("check"),
+    output:
+        temp("figures/paper_check/{id}.json"),
+    params:
+        entry=lambda wc: PAPER_NUMBERS[wc.id],
+        solver=config["solver"],
+        paper_method=config["paper_method"],
+    log:
+        "figures/logs/paper_check/{id}.log",
+    benchmark:
+        "figures/benchmarks/paper_check/{id}.tsv"
+    threads: 1
+    resources:
+        runtime=20,
+        mem_mb=500,
+    script:
+        "../scripts/paper_check_entry.py"
+
 
 rule paper_check:
     input:
         script="workflow/scripts/paper_check.py",
-        numbers="config/paper_numbers.yaml",
-        package=PACKAGE,
+        entries=expand("figures/paper_check/{id}.json", id=PAPER_NUMBERS),
     output:
-        csv="figures/paper_check.csv",
+        csv=report("figures/paper_check.csv", caption="../report/check.rst", category="Paper check"),
         md="figures/paper_check.md",
-    params:
-        solver=config["solver"],
-        paper_method=config["paper_method"],
     log:
         "figures/logs/paper_check.log",
-    benchmark:
-        "figures/benchmarks/paper_check.tsv"
     threads: 1
     resources:
-        runtime=30,
-        mem_mb=1000,
+        runtime=5,
+        mem_mb=500,
     script:
         "../scripts/paper_check.py"
 
@@ -27,7 +49,7 @@ rule paper_method_scan:
     input:
         script="workflow/scripts/paper_method_scan.py",
         numbers="config/paper_numbers.yaml",
-        package=PACKAGE,
+        package=package_sources("check"),
     output:
         "figures/paper_method_scan/dt{dt}.csv",
     params:
@@ -47,13 +69,12 @@ rule paper_method_scan:
 
 rule paper_method_scan_table:
     input:
-        expand("figures/paper_method_scan/dt{dt}.csv", dt=config["paper_method_scan"]["dt"]),
+        script="workflow/scripts/gather_csv.py",
+        parts=expand("figures/paper_method_scan/dt{dt}.csv", dt=config["paper_method_scan"]["dt"]),
     output:
         "figures/paper_method_scan.csv",
     log:
         "figures/logs/paper_method_scan.log",
     threads: 1
-    run:
-        import pandas as pd
-        from stokescradle.io import write_csv
-        write_csv(pd.concat([pd.read_csv(f) for f in input], ignore_index=True), output[0])
+    script:
+        "../scripts/gather_csv.py"

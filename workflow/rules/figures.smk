@@ -5,11 +5,11 @@ def figure_rule(fig):
         name: fig
         input:
             script="workflow/scripts/figure.py",
-            package=PACKAGE,
+            package=package_sources("io"),
         output:
             csv=f"figures/{fig}.csv",
             json=f"figures/{fig}.json",
-            pdf=f"figures/{fig}.pdf",
+            pdf=report(f"figures/{fig}.pdf", caption="../report/figure.rst", category="Figures"),
         params:
             fig=fig,
             cfg=config["figures"][fig],

@@ -1,23 +1,22 @@
-"""Snakemake script: the paper check table (CSV + Markdown); fails if a verdict changed."""
+"""Snakemake script: gather the paper check (CSV + Markdown); fail if any verdict changed."""
+import json
 import sys
 
-import yaml
-
-from stokescradle.check import run_check, to_markdown
+from stokescradle.check import changed_verdicts, table, to_markdown
 from stokescradle.io import write_csv, write_text
 
 sm = snakemake  # noqa: F821
 with open(sm.log[0], "w") as log:
-    with open(sm.input.numbers) as fh:
-        entries = yaml.safe_load(fh)
-    df = run_check(entries, dict(sm.params.solver), dict(sm.params.paper_method),
-                   progress=lambda s: print(s, file=log, flush=True))
-    bad = df[df["verdict"] != df["expect"]]
-    for r in bad.itertuples(index=False):
-        print(f"VERDICT CHANGED {r.id}: expected {r.expect}, got {r.verdict} "
-              f"(quoted {r.quoted}, converged {r.converged}, paper method {r.paper_method})", file=log)
-    if len(bad):
-        sys.exit(f"paper check: {len(bad)} verdict(s) differ from config/paper_numbers.yaml: "
-                 + ", ".join(bad["id"]) + f" (see {sm.log[0]})")
+    rows = []
+    for path in sm.input.entries:
+        with open(path) as fh:
+            rows.append(json.load(fh))
+    df = table(rows)
+    bad = changed_verdicts(df)
+    for line in bad:
+        print(line, file=log)
+    if bad:
+        sys.exit(f"paper check: {len(bad)} verdict(s) differ from config/paper_numbers.yaml "
+                 f"(see {sm.log[0]}):\n" + "\n".join(bad))
     write_csv(df, sm.output.csv)
     write_text(to_markdown(df), sm.output.md)
