@@ -73,7 +73,8 @@ def test_branch_curves_quoted_for_figure13():
     sts = float(pw.St_s(0.05, 0.5))
     from scipy.optimize import brentq
     b1 = brentq(lambda x: pw.branch_separated(x * sts, 0.05, 0.5) - 3.0, 1.01, 3.0)
-    b2 = brentq(lambda x: pw.branch_catch_up(x * sts, 0.05, 0.5) - 3.0, 1.7, 3.0)
+    hi = 0.999 * float(pw.catch_up_St(0.05, 0.5)) / sts
+    b2 = brentq(lambda x: pw.branch_catch_up(x * sts, 0.05, 0.5) - 3.0, 1.7, hi)
     assert round(b1, 2) == 1.50 and round(b2, 2) == 2.27
 
 

@@ -118,3 +118,36 @@ def test_undetermined_when_the_limit_comes_first():
     St = float(pw.St_s(0.05, 1.0)) * 1.0001
     r = simulate(St=St, h_min=0.05, hf23=1.0, t_max=3.0)
     assert r.outcome == "undetermined" and math.isnan(r.e12)
+
+
+def test_three_body_events_match_an_independent_solver():
+    """Figure 3, St = 8: scipy's DOP853 with its own events and (4.3) applied by hand."""
+    from scipy.integrate import solve_ivp
+
+    St, hm = 8.0, 0.05
+    f = lambda h: (1 - h) ** 2 / h if h < 1 else 0.0
+
+    def rhs(t, y):
+        a, b = y[2] * f(y[0]), y[3] * f(y[1])
+        return [-y[2], -y[3], (-a + b / 2) / St, (-b + a / 2) / St]
+    evs = [lambda t, y: y[0] - hm, lambda t, y: y[1] - hm, lambda t, y: y[1] - 1.0]
+    for ev, d in zip(evs, (-1, -1, 1)):
+        ev.terminal, ev.direction = True, d
+    y, t, times = [1.0, 1.0, 1.0, 0.0], 0.0, []
+    for _ in range(3):
+        s = solve_ivp(rhs, (t, 20), y, method="DOP853", rtol=1e-12, atol=1e-14, events=evs)
+        k = next(i for i, te in enumerate(s.t_events) if len(te))
+        t, y = s.t_events[k][0], s.y_events[k][0].copy()
+        times.append(t)
+        if k == 0:
+            y[2], y[3] = -y[2], y[3] + y[2]
+        elif k == 1:
+            y[3], y[2] = -y[3], y[2] + y[3]
+    r = simulate(St=St, h_min=hm)
+    ours = [r.first("12", "contact"), r.first("23", "contact"), r.first("23", "separate")]
+    assert ours == pytest.approx(times, rel=1e-9)
+    # After the 2-3 separation the stalling 1-2 film still pulls on sphere 2; the reference's
+    # final v23 follows from its own state by the invariants: (K2 + K1/2)/St with Phi23 = 0.
+    from stokescradle.lubrication import phi_scalar
+    K1, K2 = St * y[2] - phi_scalar(y[0], 1.0), St * y[3] + phi_scalar(y[0], 1.0) / 2
+    assert r.e23 == pytest.approx(-(K2 + K1 / 2) / St, rel=1e-9)

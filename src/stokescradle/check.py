@@ -141,7 +141,7 @@ def check_entry(e, solver, pm):
         note = f"converged {conv:.4g} differs from the quoted value by {conv - e['quoted']:+.3g}; {note}"
     if e["how"]["kind"] == "closed":
         note = f"closed form; {note}"
-    return dict(id=e["id"], source=e["source"], quoted=_fmt(e["quoted"]), tolerance=_fmt(float(tol)),
+    return dict(id=e["id"], source=e["source"], quoted=str(e["quoted"]), tolerance=_fmt(float(tol)),
                 converged=_fmt(conv), paper_method=_fmt(paper), verdict=verdict, expect=e["expect"],
                 note=note.strip().rstrip(";").strip())
 

@@ -10,6 +10,7 @@ import numpy as np  # noqa: E402
 FILL = {"FA": "#222222", "NC": "#7a9cc6", "RNC": "#9e9e9e", "FS": "#fff3c4", "FS/FA": "#5a3d2b",
         "FS/NC": "#cfe3f5", "FS/RNC": "#e3d2a5", "undetermined": "#e41a1c"}
 HATCH = {"FS/FA": "//", "FS/RNC": "..", "FS/NC": "\\\\"}
+HATCH_COLOR = {"FS/FA": "#d9c7b8", "FS/RNC": "#6b5a2a", "FS/NC": "#4a6f95"}
 SYMBOL = {"h_min": r"$\hat h_{min}$", "d23": r"$\hat d_{23}^{\,0}$"}
 
 
@@ -71,8 +72,10 @@ def outcome_map(df, cfg, path, caption):
     seen = set()
     for row in df.itertuples(index=False):
         yv, lo, hi, out = getattr(row, y), row.St_lo, row.St_hi, row.outcome
-        ax.fill_between([lo, hi], yv - dy / 2, yv + dy / 2, facecolor=FILL[out], edgecolor=FILL[out],
-                        hatch=HATCH.get(out), label=None if out in seen else out, lw=0.6)
+        # rows overlap by 2 % so that no viewer draws a seam between them
+        ax.fill_between([lo, hi], yv - 0.51 * dy, yv + 0.51 * dy, facecolor=FILL[out], edgecolor="none",
+                        hatch=HATCH.get(out), hatchcolor=HATCH_COLOR.get(out, "k"),
+                        label=None if out in seen else out, lw=0)
         seen.add(out)
     # boundaries as curves through the bisected points
     b = df.sort_values([y, "St_lo"])
