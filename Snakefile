@@ -11,6 +11,7 @@ FIGS = [f"fig{n:02d}" for n in range(3, 19)]
 include: "workflow/rules/common.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/check.smk"
+include: "workflow/rules/notebooks.smk"
 
 rule all:
     input:
@@ -18,3 +19,4 @@ rule all:
         "figures/paper_check.csv",
         "figures/paper_check.md",
         "figures/paper_method_scan.csv",
+        expand("figures/notebooks/{name}.html", name=[p.stem for p in NOTEBOOKS]),

@@ -42,7 +42,8 @@ figures:
     kind: map
     caption: "Figure 8. Outcome map, St against h_min, simultaneous collision, hf23 = h23_0 = 2, e_dry = 1."
     St: {start: 2.0, stop: 12.0, num: 21}
-    xtol: 1.0e-3
+    xtol: 1.0e-4
+    chunks: 2
     y: {name: h_min, start: 0.01, stop: 0.1, num: 10}
     scene: {e_dry: 1.0, hf23: 2.0}
   fig09:
@@ -79,14 +80,16 @@ figures:
     kind: map
     caption: "Figure 14. Outcome map, St against d23, e_dry = 0.9, h_min = 0.05, equal films."
     St: {start: 3.0, stop: 10.0, num: 15}
-    xtol: 1.0e-3
+    xtol: 1.0e-4
+    chunks: 2
     y: {name: d23, start: 0.0, stop: 4.0, num: 11}
     scene: {h_min: 0.05, e_dry: 0.9, hf23: 1.0}
   fig15:
     kind: map
     caption: "Figure 15. Outcome map, St against d23, e_dry = 0.9, h_min = 0.05, hf23 = 2."
     St: {start: 3.0, stop: 10.0, num: 15}
-    xtol: 1.0e-3
+    xtol: 1.0e-4
+    chunks: 2
     y: {name: d23, start: 0.0, stop: 4.0, num: 11}
     scene: {h_min: 0.05, e_dry: 0.9, hf23: 2.0}
   fig16:
@@ -110,6 +113,8 @@ figures:
     experiments_note: true
     curves: [{preset: fig18-chrome, h23_0_um: 10.0, label: "h23_0 = 10 um"},
              {preset: fig18-chrome, h23_0_um: 20.0, label: "h23_0 = 20 um"}]
+
+notebooks: {cell_timeout: 60}          # seconds per cell when the workflow executes a notebook
 
 # the step sizes and final times searched for the pair that best explains the paper's numbers
 paper_method_scan: {dt: [0.001, 0.0025, 0.005, 0.01], T: [10.0, 20.0, 40.0]}

@@ -69,3 +69,17 @@ def test_failed_write_leaves_no_file(tmp_path):
     with pytest.raises(RuntimeError):
         write_csv(Boom(), str(target))
     assert not target.exists() and not list(tmp_path.iterdir())
+
+
+def test_chunked_map_equals_unchunked_byte_for_byte(tmp_path):
+    from stokescradle.io import write_chunk
+    cfg = dict(CONFIG["figures"]["fig14"])
+    cfg.update(St=dict(start=4.0, stop=7.0, num=4), y=dict(name="d23", start=0.0, stop=3.0, num=4), xtol=1e-3)
+    whole = [tmp_path / f"w.{x}" for x in ("csv", "json", "pdf")]
+    write_figure("fig14", cfg, CONFIG["solver"], *map(str, whole))
+    parts = [tmp_path / f"p{k}.csv" for k in range(3)]
+    for k, p in enumerate(parts):
+        write_chunk("fig14", cfg, CONFIG["solver"], k, 3, str(p))
+    gathered = [tmp_path / f"g.{x}" for x in ("csv", "json", "pdf")]
+    write_figure("fig14", cfg, CONFIG["solver"], *map(str, gathered), parts=list(map(str, parts)))
+    assert whole[0].read_bytes() == gathered[0].read_bytes()

@@ -57,11 +57,18 @@ def restitution(cfg, solver, label="sweep"):
     return pd.concat(tables, ignore_index=True)
 
 
-def outcome_segments(cfg, solver, label="map"):
+def outcome_segments(cfg, solver, label="map", part=(0, 1)):
+    """Segments of the map's lines y[k::n] for part = (k, n): the chunks of a scatter/gather,
+    which concatenate (sorted by y, then St) to exactly the unchunked table."""
     kw = scene_kwargs(cfg["scene"], solver)
-    segs, _ = outcome_map(grid(cfg["St"]), cfg["y"]["name"], grid(cfg["y"]), xtol=cfg["xtol"],
+    k, n = part
+    segs, _ = outcome_map(grid(cfg["St"]), cfg["y"]["name"], grid(cfg["y"])[k::n], xtol=cfg["xtol"],
                           label=label, **kw)
-    return segs
+    return sort_segments(segs, cfg)
+
+
+def sort_segments(df, cfg):
+    return df.sort_values([cfg["y"]["name"], "St_lo"], kind="stable").reset_index(drop=True)
 
 
 def closed_times(cfg):
@@ -109,13 +116,13 @@ def glass(cfg):
     return pd.concat(rows, ignore_index=True)
 
 
-def table(cfg, solver, label):
+def table(cfg, solver, label, part=(0, 1)):
     kind = cfg["kind"]
     if kind == "gaptime":
         return gaptime(cfg, solver)
     if kind == "restitution":
         return restitution(cfg, solver, label)
     if kind == "map":
-        return outcome_segments(cfg, solver, label)
+        return outcome_segments(cfg, solver, label, part)
     return {"closed_times": closed_times, "closed_restitution": closed_restitution,
             "closed_regimes": closed_regimes, "glass": glass}[kind](cfg)

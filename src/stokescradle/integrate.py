@@ -48,6 +48,7 @@ class Settings:
     n_samples: int = 8           # event-function samples per step
     max_steps: int = 200_000
     max_step: float = np.inf
+    method: str = "DOP54"        # or a scipy.integrate OdeSolver: "RK45", "DOP853", "Radau", "LSODA"
 
 
 @dataclass
@@ -102,34 +103,11 @@ def _crossed(left, right, direction):
     return left * right < 0
 
 
-def advance(fun, y0, t0, t_end, events, settings: Settings, stats: Stats, h=None, callback=None,
-            record=True, just_fired=None) -> Stop:
-    """Integrate from (t0, y0) until the first event, ``t_end``, or ``callback(t, y)`` is true.
-
-    An event (other than ``just_fired``, the one handled at t0) that is zero at t0 and moving in
-    its crossing direction fires at once: two events can fall within rounding of each other.
-    Returns a :class:`Stop` with the state there and, if ``record``, the accepted dense samples.
-    """
-    rtol, atol = settings.rtol, settings.atol
-    y, t = np.array(y0, float), float(t0)
-    f = fun(y)
-    stats.nfev += 1
-    if h is None or not np.isfinite(h) or h <= 0:
-        h = _initial_step(fun, y, f, rtol, atol)
-        stats.nfev += 1
-    starts = [_start_sign(g, y, f) for g in events]
-    signs = [sg for sg, _ in starts]
-    dirs = [getattr(g, "direction", 0) for g in events]
-    for k, (sg, zero) in enumerate(starts):
-        if zero and k != just_fired and dirs[k] != 0 and sg == dirs[k]:
-            return Stop(t, y, k, "event", h, [], [])
-    samples = np.arange(1, settings.n_samples + 1) / settings.n_samples
-    ts, ys = ([t], [y.copy()]) if record else ([], [])
+def _dop54_steps(fun, y, f, h, t, t_end, settings: Settings, stats: Stats):
+    """Accepted Dormand-Prince 5(4) steps: yields (t_old, h, y_new, interp, h_next)."""
+    rtol, atol, n = settings.rtol, settings.atol, len(y)
     K = np.empty((7, y.size))
-    n = len(y)
     while True:
-        if stats.steps >= settings.max_steps:
-            return Stop(t, y, None, "max_steps", h, ts, ys)
         h = min(h, settings.max_step, t_end - t)
         K[0] = f
         ok = True
@@ -156,7 +134,59 @@ def advance(fun, y0, t0, t_end, events, settings: Settings, stats: Stats, h=None
             stats.rejected += 1
             continue
         stats.steps += 1
-        interp = _dense(y, h, K)
+        h_next = h * min(10.0, max(0.2, 0.9 * max(err, 1e-10) ** (-1 / ORDER)))
+        yield t, h, y_new, _dense(y, h, K.copy()), h_next
+        t, y, f, h = t + h, y_new, f_new, h_next
+
+
+def _scipy_steps(fun, y, t, t_end, settings: Settings, stats: Stats, h):
+    """Accepted steps of a scipy.integrate OdeSolver (settings.method), with its dense output."""
+    from scipy import integrate as si
+    solver = getattr(si, settings.method)(lambda tt, yy: fun(yy), t, y, t_end, rtol=settings.rtol,
+                                          atol=settings.atol, max_step=settings.max_step,
+                                          first_step=h if h and np.isfinite(h) and h < t_end - t else None)
+    while solver.status == "running":
+        before = solver.nfev
+        solver.step()
+        stats.nfev += solver.nfev - before
+        if solver.status == "failed" or not np.all(np.isfinite(solver.y)):
+            return
+        stats.steps += 1
+        sol, t0 = solver.dense_output(), solver.t_old
+        hs = solver.t - t0
+        yield t0, hs, solver.y.copy(), (lambda s, sol=sol, t0=t0, hs=hs: sol(t0 + s * hs)), \
+            getattr(solver, "h_abs", hs)
+
+
+def advance(fun, y0, t0, t_end, events, settings: Settings, stats: Stats, h=None, callback=None,
+            record=True, just_fired=None) -> Stop:
+    """Integrate from (t0, y0) until the first event, ``t_end``, or ``callback(t, y)`` is true.
+
+    An event (other than ``just_fired``, the one handled at t0) that is zero at t0 and moving in
+    its crossing direction fires at once: two events can fall within rounding of each other.
+    ``settings.method`` is "DOP54" (this module) or the name of a scipy OdeSolver ("RK45",
+    "DOP853", "Radau", "LSODA"), whose dense output then carries the same event location: the
+    baseline of the benchmarks and the work-precision study.
+    Returns a :class:`Stop` with the state there and, if ``record``, the accepted dense samples.
+    """
+    rtol, atol = settings.rtol, settings.atol
+    y, t = np.array(y0, float), float(t0)
+    f = fun(y)
+    stats.nfev += 1
+    if settings.method == "DOP54" and (h is None or not np.isfinite(h) or h <= 0):
+        h = _initial_step(fun, y, f, rtol, atol)
+        stats.nfev += 1
+    starts = [_start_sign(g, y, f) for g in events]
+    signs = [sg for sg, _ in starts]
+    dirs = [getattr(g, "direction", 0) for g in events]
+    for k, (sg, zero) in enumerate(starts):
+        if zero and k != just_fired and dirs[k] != 0 and sg == dirs[k]:
+            return Stop(t, y, k, "event", h, [], [])
+    samples = np.arange(1, settings.n_samples + 1) / settings.n_samples
+    ts, ys = ([t], [y.copy()]) if record else ([], [])
+    steps = (_dop54_steps(fun, y, f, h, t, t_end, settings, stats) if settings.method == "DOP54"
+             else _scipy_steps(fun, y, t, t_end, settings, stats, h))
+    for t_old, hs, y_new, interp, h in steps:
         # First crossing of any event within this step.
         hit, s_hit = None, np.inf
         vals_cache = [interp(s) for s in samples]
@@ -174,28 +204,30 @@ def advance(fun, y0, t0, t_end, events, settings: Settings, stats: Stats, h=None
                 if right != 0:
                     left, s_left = right, s
         if hit is not None:
-            t_e, y_e = t + s_hit * h, interp(s_hit)
+            t_e, y_e = t_old + s_hit * hs, interp(s_hit)
             if record:
                 for j, s in enumerate(samples):
                     if s < s_hit:
-                        ts.append(t + s * h)
+                        ts.append(t_old + s * hs)
                         ys.append(vals_cache[j])
                 ts.append(t_e)
                 ys.append(y_e)
-            return Stop(t_e, y_e, hit, "event", h, ts, ys)
+            return Stop(t_e, y_e, hit, "event", hs, ts, ys)
         for k, g in enumerate(events):
             r = np.sign(g(y_new))
             if r != 0:
                 signs[k] = r
         if record:
-            ts.extend(t + s * h for s in samples)
+            ts.extend(t_old + s * hs for s in samples)
             ys.extend(vals_cache)
-        t, y, f = t + h, y_new, f_new
-        h *= min(10.0, max(0.2, 0.9 * max(err, 1e-10) ** (-1 / ORDER)))
-        if t >= t_end:
-            return Stop(t, y, None, "t_end", h, ts, ys)
+        t, y = t_old + hs, y_new
         if callback is not None and callback(t, y):
             return Stop(t, y, None, "callback", h, ts, ys)
+        if t >= t_end:
+            return Stop(t, y, None, "t_end", h, ts, ys)
+        if stats.steps >= settings.max_steps:
+            return Stop(t, y, None, "max_steps", h, ts, ys)
+    return Stop(t, y, None, "failed", h, ts, ys)
 
 
 def _locate(g, interp, s_a, s_b, left_sign, xtol):

@@ -8,7 +8,9 @@ import json
 import os
 
 from . import __version__
-from .figures import table
+import pandas as pd
+
+from .figures import sort_segments, table
 from .plotting import draw
 
 
@@ -41,8 +43,18 @@ def write_text(text, path):
     _atomic(path, w)
 
 
-def write_figure(fig, cfg, solver, csv_path, json_path, pdf_path):
-    df = table(cfg, solver, label=fig)
+def write_chunk(fig, cfg, solver, k, n, csv_path):
+    """One chunk (lines k, k + n, ...) of a map figure's table."""
+    write_csv(table(cfg, solver, label=f"{fig}[{k}/{n}]", part=(k, n)), csv_path)
+
+
+def write_figure(fig, cfg, solver, csv_path, json_path, pdf_path, parts=None):
+    """The figure's table (computed, or gathered from chunk CSVs), its sidecar and its PDF."""
+    if parts:
+        df = sort_segments(pd.concat([pd.read_csv(p, keep_default_na=False) for p in parts],
+                                     ignore_index=True), cfg)
+    else:
+        df = table(cfg, solver, label=fig)
     write_csv(df, csv_path)
     write_json(dict(figure=fig, parameters=cfg, solver=solver, package="stokescradle",
                     version=__version__, rows=len(df)), json_path)

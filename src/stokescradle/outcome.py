@@ -41,6 +41,7 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
+from scipy.optimize import brentq
 
 from .contact import collide
 from .integrate import Settings, Stats, advance
@@ -169,6 +170,45 @@ class _Scene:
             return tuple(out)
         return None
 
+    def drift(self, y):
+        """Fast-forward over a drift: one pair p stalled in its film (|v_p| below the integrator's
+        resolution v_zero) while the other pair q, outside its film, closes.  p is put at its
+        rest gap h* (Phi_p(h*) = -K_p, so its invariant is kept exactly) and q at its final speed
+        (K_q + K_p/2)/St; nothing then acts until q's films touch, so jump there.  Returns
+        (dt, state, q) or None.
+
+        Just above some outcome boundaries (figures 14, 15) that drift lasts 10^4 to 10^6 time
+        units, and a stiff stalled pair would otherwise cost a step per time unit while its speed
+        wanders at the level of the tolerance.
+        """
+        St, hf = self.St, self.hf
+        inside = (y[0] < hf[0], y[1] < hf[1])
+        if inside[0] == inside[1]:
+            return None
+        p = 0 if inside[0] else 1
+        q = 1 - p
+        if abs(y[2 + p]) > self.v_zero:
+            return None
+        php = phi_scalar(y[p], hf[p])
+        Kp = St * y[2 + p] - php
+        vq = (St * y[2 + q] + php / 2.0 + Kp / 2.0) / St
+        dt = (y[q] - hf[q]) / vq if vq > self.v_zero else 0.0
+        if dt < 10.0 or -Kp >= 0.0:          # short drifts are simply integrated
+            return None
+        g = lambda h: phi_scalar(h, hf[p]) + Kp
+        lo, hi = y[p], y[p]
+        while g(lo) > 0.0:
+            lo *= 0.999
+        while g(hi) < 0.0:
+            hi = min(hf[p], hi * 1.001 + 1e-300)
+        h_star = brentq(g, lo, hi, xtol=1e-16, rtol=4 * np.finfo(float).eps) if lo < hi else lo
+        if h_star <= self.crit.h_crit(0.0):
+            return None
+        out = y.copy()
+        out[p], out[2 + p], out[2 + q] = h_star, 0.0, vq
+        out[q] = hf[q]
+        return dt, out, q
+
     def _ellipse(self, y):
         St = self.St
         h12, h23, v12, v23 = y
@@ -186,18 +226,19 @@ class _Scene:
 
 def simulate(St, h_min=None, e_dry=1.0, hf23=1.0, d23=0.0, h23_0=None, doublet=False, *, Pg=None,
              c_e=None, rebound="single", rtol=1e-10, atol=1e-12, t_max=1e6, max_events=10_000,
-             v_rest=1e-4, t_out=None, record=True) -> Result:
+             v_rest=1e-4, t_out=None, record=True, method="DOP54") -> Result:
     """Simulate one three-sphere collision (dimensionless, §4) to a certified outcome.
 
     Parameters are those of :class:`stokescradle.params.Collision`; ``rtol``/``atol`` are the
-    integrator tolerances, ``t_max``/``max_events`` the limits beyond which the outcome is
+    integrator tolerances (``method`` "DOP54", or a scipy OdeSolver name for comparison),
+    ``t_max``/``max_events`` the limits beyond which the outcome is
     ``undetermined``, ``v_rest`` the approach speed below which a pushed-shut pair is taken to
     rest in contact (see module docstring), and ``t_out`` a time to which the gap histories are
     continued after the outcome is certain (for plotting).
     """
     c = Collision(St=St, e_dry=e_dry, h_min=h_min, Pg=Pg, c_e=c_e, hf23=hf23, d23=d23,
                   h23_0=h23_0, doublet=doublet, rebound=rebound)
-    return run(c, Settings(rtol=rtol, atol=atol), t_max=t_max, max_events=max_events,
+    return run(c, Settings(rtol=rtol, atol=atol, method=method), t_max=t_max, max_events=max_events,
                v_rest=v_rest, t_out=t_out, record=record)
 
 
@@ -218,15 +259,36 @@ def run(c: Collision, settings: Settings, t_max=1e6, max_events=10_000, v_rest=1
     verdict, t_verdict, reason = None, math.nan, "certified"
     t_stop = t_max if t_out is None else max(t_out, 0.0)
 
+    jump = None
+
     def certify(tt, yy):
-        nonlocal verdict, t_verdict
+        nonlocal verdict, t_verdict, jump
         if verdict is None:
             verdict = scene.verdict(yy, glued)
             if verdict is not None:
                 t_verdict = tt
+            elif glued is None and t_out is None:
+                jump = scene.drift(yy)
+                if jump is not None:
+                    return True
         return verdict is not None and (t_out is None or tt >= t_out)
 
     fired = None
+
+    def take_jump():
+        """Apply the drift fast-forward found by certify; False if it would pass t_max."""
+        nonlocal t, y, fired, jump, reason
+        dt, y_jump, q = jump
+        jump = None
+        if t + dt > t_max:
+            reason = "t_max"
+            return False
+        t, y, fired = t + dt, y_jump, None
+        events.append((t, PAIRS[q], "touch"))
+        ts.append(t)
+        ys.append(y.copy())
+        return True
+
     while True:
         evs = scene.events(glued)
         stop = advance(scene.rhs(glued), y, t, min(t_max if verdict is None else t_stop, t_max), evs,
@@ -236,6 +298,10 @@ def run(c: Collision, settings: Settings, t_max=1e6, max_events=10_000, v_rest=1
         t, y, h_step = stop.t, stop.y.copy(), stop.h_next
         if stop.reason in ("callback", "t_end") and verdict is not None:
             break
+        if stop.reason == "callback" and jump is not None:
+            if not take_jump():
+                break
+            continue
         if stop.reason != "event":
             reason = stop.reason if stop.reason != "t_end" else "t_max"
             break
@@ -262,7 +328,8 @@ def run(c: Collision, settings: Settings, t_max=1e6, max_events=10_000, v_rest=1
             reason = "max_events"
             break
         if certify(t, y):
-            break
+            if verdict is not None or not take_jump():
+                break
 
     if verdict is None:
         outcome, e12, e23 = "undetermined", math.nan, math.nan

@@ -17,7 +17,7 @@ from scipy import integrate, optimize
 
 from .lubrication import approach_integral
 
-_QUAD = dict(epsabs=0.0, epsrel=1e-13, limit=400)
+_QUAD = dict(epsabs=0.0, epsrel=1e-12, limit=400)
 
 
 def St_c(h_min):

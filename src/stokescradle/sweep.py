@@ -1,123 +1,124 @@
 """Sweeps over St, outcome maps and outcome boundaries found by bisection (not by finer grids).
 
-A boundary between two neighbouring grid points of different outcome is bisected on the outcome
-until the bracket is below ``xtol``; the boundary is reported at the bracket's midpoint with the
-outcomes on either side.  ``critical_St`` is the same search for one bracket.
+All points of a pass are simulated together by :func:`stokescradle.batch.simulate_many`: a coarse
+grid first, then every bracket between neighbouring points of different label is halved at once
+until it is narrower than ``xtol``, so the cost grows with the number of boundaries, not with the
+resolution.  The label is the outcome, and for sweeps also whether the 1-2 pair ever separated
+(the temporary separation of figure 6 gets exact edges too).
 """
 from __future__ import annotations
-
-import sys
-import time
 
 import numpy as np
 import pandas as pd
 
-from .outcome import simulate
+from .batch import simulate_many
 
 COLUMNS = ["St", "outcome", "e12", "e23", "e12_s", "n_contacts", "t_end"]
+LABELS = {
+    "outcome": lambda df: df["outcome"].to_numpy(),
+    "ultimate": lambda df: df["outcome"].str.removeprefix("FS/").to_numpy(),
+    "phase": lambda df: (df["outcome"] + np.where(df["e12_s"].notna(), "+s", "")).to_numpy(),
+    "separated12": lambda df: df["e12_s"].notna().to_numpy(),
+}
 
 
-def _row(St, **kw):
-    if "Pg_ref" in kw:              # fixed spheres and liquid, varying impact speed: Pg = Pg_ref / St (6.7)
-        kw = dict(kw)
-        kw["Pg"] = kw.pop("Pg_ref") / float(St)
-    r = simulate(St=float(St), record=False, **kw)
-    return dict(St=float(St), outcome=r.outcome, e12=r.e12, e23=r.e23, e12_s=r.e12_s,
-                n_contacts=r.n_contacts, t_end=r.t_end)
+def _many(St, kw, progress=False):
+    """simulate_many at these St (scalar keywords shared, array keywords per point); a
+    ``Pg_ref`` keyword means fixed spheres and liquid with varying impact speed, Pg = Pg_ref / St
+    (Eq. 6.7)."""
+    kw = dict(kw)
+    St = np.asarray(St, float)
+    if "Pg_ref" in kw:
+        kw["Pg"] = np.asarray(kw.pop("Pg_ref"), float) / St
+    return simulate_many(St=St, progress=progress, **kw)
 
 
-def _label(row, by):
-    return by(row) if by is not None else row["outcome"]
+def bisect(lo, hi, kw, xtol, by="outcome", relative=False, keep=None):
+    """Halve all brackets [lo, hi] (arrays; labels differ at the ends) at once.
 
-
-def critical_St(lo, hi, xtol=1e-6, by=None, **kw):
-    """Bisect [lo, hi] (outcomes differ at the ends) to a bracket narrower than xtol * hi.
-
-    ``by(row)`` may define the label bisected on (default: the outcome).  Returns
-    (St_boundary, label_below, label_above).
+    ``kw`` values may be arrays matching ``lo``.  Returns (St_boundary, label_below, label_above)
+    arrays; rows of every simulated midpoint are appended to the list ``keep`` if given.
     """
-    a, b = _row(lo, **kw), _row(hi, **kw)
-    la, lb = _label(a, by), _label(b, by)
-    if la == lb:
-        raise ValueError(f"lo/hi: the bracket [{lo}, {hi}] has the same outcome {la!r} at both ends")
-    while hi - lo > xtol * hi:
-        mid = 0.5 * (lo + hi)
-        m = _row(mid, **kw)
-        if _label(m, by) == la:
-            lo = mid
-        else:
-            hi, lb = mid, _label(m, by)
+    lo, hi = np.array(lo, float), np.array(hi, float)
+    label = LABELS[by]
+    la = np.array(label(_many(lo, kw)))
+    lb = np.array(label(_many(hi, kw)))
+    if np.any(la == lb):
+        bad = int(np.nonzero(la == lb)[0][0])
+        raise ValueError(f"lo/hi: the bracket [{lo[bad]}, {hi[bad]}] has the same label {la[bad]!r} at both ends")
+    while True:
+        width = hi - lo
+        open_ = width > (xtol * hi if relative else xtol)
+        if not open_.any():
+            break
+        j = np.nonzero(open_)[0]
+        mid = 0.5 * (lo[j] + hi[j])
+        sub = {k: (np.asarray(v)[j] if np.ndim(v) else v) for k, v in kw.items()}
+        df = _many(mid, sub)
+        if keep is not None:
+            keep.append(df)
+        lm = label(df)
+        below = lm == la[j]
+        lo[j[below]] = mid[below]
+        hi[j[~below]] = mid[~below]
+        lb[j[~below]] = lm[~below]
     return 0.5 * (lo + hi), la, lb
 
 
-class _Progress:
-    def __init__(self, total, label):
-        self.total, self.label, self.n, self.t0 = total, label, 0, time.time()
+def critical_St(lo, hi, rtol=1e-6, by="outcome", **kw):
+    """Stokes numbers of an outcome change, bisected to ``rtol`` relative, batched over brackets.
 
-    def tick(self, k=1):
-        self.n += k
-        if self.n % 200 == 0 or self.n == self.total:
-            print(f"[{self.label}] {self.n}/{self.total} points, {time.time() - self.t0:.1f} s",
-                  file=sys.stderr, flush=True)
-
-
-def _phase(row):
-    """Label bisected by sweeps: the outcome, and whether the 1-2 pair ever separated (so that
-    the temporary separation of figure 6 gets its own exact edges)."""
-    return row["outcome"], not np.isnan(row["e12_s"])
+    ``lo``/``hi`` are scalars or arrays (one bracket each; other keywords broadcast with them).
+    Returns a DataFrame with columns St, below, above (one row per bracket, input order).
+    """
+    lo, hi = np.broadcast_arrays(np.atleast_1d(np.asarray(lo, float)), np.atleast_1d(np.asarray(hi, float)))
+    n = lo.size
+    kw = {k: (np.broadcast_to(v, (n,)).copy() if np.ndim(v) else v) for k, v in kw.items()}
+    St, la, lb = bisect(lo.copy(), hi.copy(), kw, rtol, by=by, relative=True)
+    return pd.DataFrame(dict(St=St, below=la, above=lb))
 
 
 def sweep_St(St_grid, xtol=1e-4, label="sweep", **kw):
-    """Rows for every grid St plus, at each change of :func:`_phase`, the bisection points down to
-    a bracket below ``xtol`` (so curves jump exactly there).  Sorted by St; also returns the
-    boundaries (St, label below, label above)."""
-    grid = [_row(St, **kw) for St in St_grid]
-    rows = list(grid)
-    bounds = []
-    for a, b in zip(grid, grid[1:]):
-        if _phase(a) != _phase(b):
-            lo, hi, la, lb = a["St"], b["St"], _phase(a), _phase(b)
-            while hi - lo > xtol:
-                mid = 0.5 * (lo + hi)
-                m = _row(mid, **kw)
-                rows.append(m)
-                if _phase(m) == la:
-                    lo = mid
-                else:
-                    hi, lb = mid, _phase(m)
-            bounds.append(dict(St=0.5 * (lo + hi), below=la[0], above=lb[0]))
-    df = pd.DataFrame(rows, columns=COLUMNS).sort_values("St", kind="stable").drop_duplicates("St")
-    return df.reset_index(drop=True), pd.DataFrame(bounds, columns=["St", "below", "above"])
+    """Rows for every grid St plus every bisection point down to ``xtol`` at each change of the
+    label ``phase`` (so curves jump exactly there).  Sorted by St; also returns the boundaries."""
+    grid = _many(np.asarray(St_grid, float), kw, progress=len(St_grid) >= 1000)
+    lab = LABELS["phase"](grid)
+    ch = np.nonzero(lab[:-1] != lab[1:])[0]
+    rows = [grid]
+    bounds = pd.DataFrame(columns=["St", "below", "above"])
+    if ch.size:
+        St = grid["St"].to_numpy()
+        b, la, lb = bisect(St[ch], St[ch + 1], kw, xtol, by="phase", keep=rows)
+        bounds = pd.DataFrame(dict(St=b, below=[s.split("+")[0] for s in la], above=[s.split("+")[0] for s in lb]))
+    df = pd.concat(rows, ignore_index=True)[COLUMNS].sort_values("St", kind="stable").drop_duplicates("St")
+    return df.reset_index(drop=True), bounds
 
 
 def outcome_map(St_grid, y_name, y_grid, xtol=1e-3, label="map", **kw):
     """Outcome segments along each line y = const: columns y, St_lo, St_hi, outcome.
 
-    Each line is a coarse St grid whose outcome changes are bisected to ``xtol``; the cost grows
-    with the number of boundaries, not with the resolution.
+    The coarse grid of all lines is one batch; then the brackets of every line are bisected
+    together to ``xtol`` in St.
     """
+    St_grid, y_grid = np.asarray(St_grid, float), np.asarray(y_grid, float)
+    S, Y = np.meshgrid(St_grid, y_grid)
+    grid = _many(S.ravel(), dict(kw, **{y_name: Y.ravel()}), progress=S.size >= 1000)
+    out = grid["outcome"].to_numpy().reshape(S.shape)
+    li, ci = np.nonzero(out[:, :-1] != out[:, 1:])
+    edges = np.array([])
+    if li.size:
+        edges, _, _ = bisect(St_grid[ci], St_grid[ci + 1], dict(kw, **{y_name: y_grid[li]}), xtol)
     segs, bounds = [], []
-    prog = _Progress(len(y_grid) * len(St_grid), label)
-    for y in y_grid:
-        args = dict(kw, **{y_name: float(y)})
-        grid = []
-        for St in St_grid:
-            grid.append(_row(St, **args))
-            prog.tick()
-        edges = [grid[0]["St"]]
-        outs = [grid[0]["outcome"]]
-        for a, b in zip(grid, grid[1:]):
-            if a["outcome"] != b["outcome"]:
-                lo, hi = a["St"], b["St"]
-                while hi - lo > xtol:
-                    mid = 0.5 * (lo + hi)
-                    lo, hi = (mid, hi) if _row(mid, **args)["outcome"] == a["outcome"] else (lo, mid)
-                edges.append(0.5 * (lo + hi))
-                outs.append(b["outcome"])
-                bounds.append({y_name: float(y), "St": 0.5 * (lo + hi), "below": a["outcome"],
-                               "above": b["outcome"]})
-        edges.append(grid[-1]["St"])
-        for o, lo, hi in zip(outs, edges, edges[1:]):
-            segs.append({y_name: float(y), "St_lo": lo, "St_hi": hi, "outcome": o})
+    for r, y in enumerate(y_grid):
+        sel = li == r
+        cuts = list(edges[sel])
+        cols = list(ci[sel])
+        lo_edges = [St_grid[0]] + cuts
+        hi_edges = cuts + [St_grid[-1]]
+        labels = [out[r, 0]] + [out[r, c + 1] for c in cols]
+        for o, a, b in zip(labels, lo_edges, hi_edges):
+            segs.append({y_name: float(y), "St_lo": float(a), "St_hi": float(b), "outcome": o})
+        for c, e in zip(cols, cuts):
+            bounds.append({y_name: float(y), "St": float(e), "below": out[r, c], "above": out[r, c + 1]})
     return (pd.DataFrame(segs, columns=[y_name, "St_lo", "St_hi", "outcome"]),
             pd.DataFrame(bounds, columns=[y_name, "St", "below", "above"]))

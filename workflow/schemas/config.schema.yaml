@@ -1,7 +1,7 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
 description: stokescradle workflow configuration
 type: object
-required: [solver, paper_method, paper_method_scan, figures]
+required: [solver, paper_method, paper_method_scan, notebooks, figures]
 definitions:
   range:
     type: object
@@ -37,6 +37,11 @@ properties:
     properties:
       dt: {type: number, exclusiveMinimum: 0, maximum: 0.1}
       T: {type: number, exclusiveMinimum: 0}
+  notebooks:
+    type: object
+    required: [cell_timeout]
+    properties:
+      cell_timeout: {type: integer, minimum: 1}
   paper_method_scan:
     type: object
     required: [dt, T]
@@ -55,6 +60,7 @@ properties:
         caption: {type: string}
         t_max: {type: number, exclusiveMinimum: 0}
         xtol: {type: number, exclusiveMinimum: 0, maximum: 0.01}
+        chunks: {type: integer, minimum: 1}
         St: {$ref: "#/definitions/range"}
         St_over_St_s: {$ref: "#/definitions/range"}
         y:

@@ -1,0 +1,48 @@
+"""The batched solver against the scalar one, and critical_St against the closed form."""
+import numpy as np
+import pytest
+
+from stokescradle import critical_St, simulate, simulate_many
+from stokescradle import pairwise as pw
+
+SCENES = {
+    "fig08": dict(St=np.linspace(2.5, 10, 6), y=("h_min", np.array([0.02, 0.05, 0.1])), e_dry=1.0, hf23=2.0),
+    "fig14": dict(St=np.linspace(3, 10, 6), y=("d23", np.array([0.0, 1.5, 3.0])), h_min=0.05, e_dry=0.9),
+    "fig15": dict(St=np.linspace(3, 10, 6), y=("d23", np.array([0.0, 1.5, 3.0])), h_min=0.05, e_dry=0.9, hf23=2.0),
+}
+
+
+@pytest.mark.parametrize("name", sorted(SCENES))
+def test_batched_equals_scalar_on_reduced_map(name):
+    sc = dict(SCENES[name])
+    St, (yname, ys) = sc.pop("St"), sc.pop("y")
+    S, Y = np.meshgrid(St, ys)
+    df = simulate_many(St=S.ravel(), **{yname: Y.ravel()}, **sc)
+    assert list(df["St"]) == list(S.ravel())               # input order
+    for row in df.itertuples(index=False):
+        r = simulate(St=row.St, record=False, **{yname: getattr(row, yname)}, **sc)
+        assert row.outcome == r.outcome
+        assert row.e12 == pytest.approx(r.e12, abs=1e-7) and row.e23 == pytest.approx(r.e23, abs=1e-7)
+        assert row.n_contacts == r.n_contacts
+
+
+def test_simulate_many_broadcasts_and_validates():
+    df = simulate_many(St=[4.0, 8.0], h_min=0.05, hf23=2.0)
+    assert list(df.columns[:9]) == ["St", "h_min", "Pg", "c_e", "e_dry", "hf23", "d23", "h23_0", "doublet"]
+    assert list(df["outcome"]) == ["FA", "FS"]
+    with pytest.raises(ValueError, match="^St"):
+        simulate_many(St=[4.0, -1.0], h_min=0.05)
+
+
+def test_critical_St_of_an_isolated_pair_is_St_s():
+    sts = float(pw.St_s(0.05, 0.9))
+    out = critical_St([3.0, 3.2], [3.5, 4.0], rtol=1e-6, by="separated12", h_min=0.05, e_dry=0.9, d23=1e9)
+    assert np.allclose(out["St"], sts, rtol=1e-6)
+
+
+@pytest.mark.parametrize("lo,hi", [(4.0, 6.0), (4.5, 5.0), (3.0, 9.0)])
+def test_critical_St_does_not_depend_on_the_bracket(lo, hi):
+    """Figure 5's FA/NC transition, as recorded by the paper check (converged 4.7554)."""
+    out = critical_St(lo, hi, rtol=1e-6, h_min=0.05, e_dry=1.0, hf23=1.0)
+    assert out["St"].iloc[0] == pytest.approx(4.755398, rel=2e-6)
+    assert (out["below"].iloc[0], out["above"].iloc[0]) == ("FA", "NC")

@@ -1,0 +1,25 @@
+# Every literate notebook, executed top to bottom (a failing cell fails the run, each cell within
+# the time limit) and rendered to HTML for the report.
+NOTEBOOKS = sorted(Path("workflow/notebooks").glob("*.py"))
+
+
+rule notebook:
+    input:
+        script="workflow/scripts/render_notebook.py",
+        notebook="workflow/notebooks/{name}.py",
+        package=package_sources("batch") + package_sources("io"),
+        tables=expand("figures/{fig}.csv", fig=FIGS),
+    output:
+        report("figures/notebooks/{name}.html", category="Notebooks"),
+    params:
+        timeout=config["notebooks"]["cell_timeout"],
+    log:
+        "figures/logs/notebooks/{name}.log",
+    benchmark:
+        "figures/benchmarks/notebooks/{name}.tsv"
+    threads: 1
+    resources:
+        runtime=5,
+        mem_mb=1000,
+    script:
+        "../scripts/render_notebook.py"
