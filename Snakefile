@@ -12,6 +12,7 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/check.smk"
 include: "workflow/rules/notebooks.smk"
+include: "workflow/rules/methods.smk"
 
 rule all:
     input:
@@ -19,4 +20,5 @@ rule all:
         "figures/paper_check.csv",
         "figures/paper_check.md",
         "figures/paper_method_scan.csv",
+        expand("figures/{study}.{ext}", study=["work_precision", "stability"], ext=["csv", "pdf"]),
         expand("figures/notebooks/{name}.html", name=[p.stem for p in NOTEBOOKS]),

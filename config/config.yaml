@@ -114,7 +114,14 @@ figures:
     curves: [{preset: fig18-chrome, h23_0_um: 10.0, label: "h23_0 = 10 um"},
              {preset: fig18-chrome, h23_0_um: 20.0, label: "h23_0 = 20 um"}]
 
-notebooks: {cell_timeout: 60}          # seconds per cell when the workflow executes a notebook
+notebooks: {cell_timeout: 60, timeout: 120}   # seconds per cell and per notebook when executed
+
+methods:                               # the speed-against-accuracy and stability studies
+  repeats: 3                           # wall time: median of this many runs, in one process
+  work_precision:
+    caption: "Work-precision: wall time per trajectory against the relative error of e12, e23, five scenes (isolated, fig 3 St 8, fig 13 St 10, St = St_s(1 + 1e-3), h_min = 0.005); red rings: wrong outcome."
+  stability:
+    caption: "Stability: fraction of misclassified outcomes against step or tolerance, and failure kinds, on reduced figure 14 and figure 8 grids."          # seconds per cell when the workflow executes a notebook
 
 # the step sizes and final times searched for the pair that best explains the paper's numbers
 paper_method_scan: {dt: [0.001, 0.0025, 0.005, 0.01], T: [10.0, 20.0, 40.0]}

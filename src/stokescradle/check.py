@@ -122,7 +122,7 @@ def _within(value, quoted, tol):
 
 
 def _fmt(v):
-    return f"{v:.10g}" if isinstance(v, float) else str(v)
+    return f"{v:.9g}" if isinstance(v, float) else str(v)
 
 
 def check_entry(e, solver, pm):

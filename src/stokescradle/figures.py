@@ -81,27 +81,24 @@ def closed_times(cfg):
     return pd.concat(rows, ignore_index=True)
 
 
-def closed_restitution(cfg):
+def _per_e_dry(cfg, columns):
+    """Closed-form table against St/St_s for each e_dry; ``columns(St, h_min, e)`` gives the values."""
     x = grid(cfg["St_over_St_s"])
     hm = cfg["h_min"]
     rows = []
     for e in cfg["e_dry"]:
         St = x * float(pw.St_s(hm, e))
-        rows.append(pd.DataFrame(dict(e_dry=e, St_over_St_s=x, e12=pw.e12(St, hm, e),
-                                      e23=pw.e23(St, hm, e, 1.0))))
+        rows.append(pd.DataFrame(dict(e_dry=e, St_over_St_s=x, **columns(St, hm, e))))
     return pd.concat(rows, ignore_index=True)
+
+
+def closed_restitution(cfg):
+    return _per_e_dry(cfg, lambda St, hm, e: dict(e12=pw.e12(St, hm, e), e23=pw.e23(St, hm, e, 1.0)))
 
 
 def closed_regimes(cfg):
-    x = grid(cfg["St_over_St_s"])
-    hm = cfg["h_min"]
-    rows = []
-    for e in cfg["e_dry"]:
-        St = x * float(pw.St_s(hm, e))
-        rows.append(pd.DataFrame(dict(e_dry=e, St_over_St_s=x,
-                                      d23_branch_512=pw.branch_separated(St, hm, e),
-                                      d23_branch_521=pw.branch_catch_up(St, hm, e, 1.0))))
-    return pd.concat(rows, ignore_index=True)
+    return _per_e_dry(cfg, lambda St, hm, e: dict(d23_branch_512=pw.branch_separated(St, hm, e),
+                                                  d23_branch_521=pw.branch_catch_up(St, hm, e, 1.0)))
 
 
 def glass(cfg):

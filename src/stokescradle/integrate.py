@@ -147,7 +147,10 @@ def _scipy_steps(fun, y, t, t_end, settings: Settings, stats: Stats, h):
                                           first_step=h if h and np.isfinite(h) and h < t_end - t else None)
     while solver.status == "running":
         before = solver.nfev
-        solver.step()
+        try:
+            solver.step()
+        except (ValueError, ArithmeticError, np.linalg.LinAlgError):
+            return                  # a non-finite state (a gap through zero): the method failed
         stats.nfev += solver.nfev - before
         if solver.status == "failed" or not np.all(np.isfinite(solver.y)):
             return

@@ -25,7 +25,7 @@ def _atomic(path, write):
 
 
 def write_csv(df, path):
-    _atomic(path, lambda p: df.to_csv(p, index=False, float_format="%.12g", lineterminator="\n"))
+    _atomic(path, lambda p: df.to_csv(p, index=False, float_format="%.9g", lineterminator="\n"))
 
 
 def write_json(obj, path):
@@ -41,6 +41,20 @@ def write_text(text, path):
         with open(p, "w") as fh:
             fh.write(text)
     _atomic(path, w)
+
+
+def read_table(name, start="."):
+    """The workflow's table ``figures/<name>.csv``, looked up from ``start`` and its parents (so
+    that a notebook finds it whether it runs from the repository root or from its own folder)."""
+    here = os.path.abspath(start)
+    while True:
+        path = os.path.join(here, "figures", f"{name}.csv")
+        if os.path.exists(path):
+            return pd.read_csv(path)
+        parent = os.path.dirname(here)
+        if parent == here:
+            raise FileNotFoundError(f"figures/{name}.csv: run `snakemake --cores 2` first")
+        here = parent
 
 
 def write_chunk(fig, cfg, solver, k, n, csv_path):

@@ -94,43 +94,34 @@ def outcome_map(df, cfg, path, caption):
     _save(fig, path, caption)
 
 
-def closed_times(df, cfg, path, caption):
+def _pair_family(df, key, keylabel, solid, dashed, path, caption, **axes):
+    """Closed-form curves against St/St_s: per value of ``key`` a solid and a dashed curve
+    (columns and legend labels given as (column, label) pairs)."""
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
-    hms = list(dict.fromkeys(df["h_min"]))
-    for c, hm in zip(_colors(len(hms)), hms):
-        d = df[df["h_min"] == hm]
-        ax.plot(d["St_over_St_s"], d["t_c"], color=c, lw=1.4, label=rf"$\hat t_c$, $\hat h_{{min}}={hm:g}$")
-        ax.plot(d["St_over_St_s"], d["t_s"], color=c, lw=1.4, ls="--", label=rf"$\hat t_s$, $\hat h_{{min}}={hm:g}$")
-    ax.set(xlabel=r"$St/St_s$", ylabel=r"$\hat t_c$, $\hat t_s$", yscale="log", ylim=(0.8, 30))
+    vals = list(dict.fromkeys(df[key]))
+    for c, v in zip(_colors(len(vals)), vals):
+        d = df[df[key] == v]
+        for (col, lab), ls in ((solid, "-"), (dashed, "--")):
+            ax.plot(d["St_over_St_s"], d[col], color=c, lw=1.4, ls=ls, label=rf"{lab}, {keylabel}$={v:g}$")
+    ax.set(xlabel=r"$St/St_s$", **axes)
     ax.legend(fontsize=7, ncol=2)
     fig.tight_layout(rect=(0, 0.05, 1, 1))
     _save(fig, path, caption)
+
+
+def closed_times(df, cfg, path, caption):
+    _pair_family(df, "h_min", r"$\hat h_{min}$", ("t_c", r"$\hat t_c$"), ("t_s", r"$\hat t_s$"), path, caption,
+                 ylabel=r"$\hat t_c$, $\hat t_s$", yscale="log", ylim=(0.8, 30))
 
 
 def closed_restitution(df, cfg, path, caption):
-    fig, ax = plt.subplots(figsize=(6.4, 4.4))
-    es = list(dict.fromkeys(df["e_dry"]))
-    for c, e in zip(_colors(len(es)), es):
-        d = df[df["e_dry"] == e]
-        ax.plot(d["St_over_St_s"], d["e12"], color=c, lw=1.4, label=rf"$e_{{12}}$, $e_{{dry}}={e:g}$")
-        ax.plot(d["St_over_St_s"], d["e23"], color=c, lw=1.4, ls="--", label=rf"$e_{{23}}$, $e_{{dry}}={e:g}$")
-    ax.set(xlabel=r"$St/St_s$", ylabel=r"$e_{12}$, $e_{23}$", ylim=(0, 1))
-    ax.legend(fontsize=7, ncol=2)
-    fig.tight_layout(rect=(0, 0.05, 1, 1))
-    _save(fig, path, caption)
+    _pair_family(df, "e_dry", r"$e_{dry}$", ("e12", r"$e_{12}$"), ("e23", r"$e_{23}$"), path, caption,
+                 ylabel=r"$e_{12}$, $e_{23}$", ylim=(0, 1))
 
 
 def closed_regimes(df, cfg, path, caption):
-    fig, ax = plt.subplots(figsize=(6.4, 4.4))
-    es = list(dict.fromkeys(df["e_dry"]))
-    for c, e in zip(_colors(len(es)), es):
-        d = df[df["e_dry"] == e]
-        ax.plot(d["St_over_St_s"], d["d23_branch_512"], color=c, lw=1.4, label=rf"(5.12), $e_{{dry}}={e:g}$")
-        ax.plot(d["St_over_St_s"], d["d23_branch_521"], color=c, lw=1.4, ls="--", label=rf"(5.21), $e_{{dry}}={e:g}$")
-    ax.set(xlabel=r"$St/St_s$", ylabel=r"$\hat d_{23}^{\,0}$", ylim=(0, cfg.get("d23_max", 6)))
-    ax.legend(fontsize=7, ncol=2)
-    fig.tight_layout(rect=(0, 0.05, 1, 1))
-    _save(fig, path, caption)
+    _pair_family(df, "e_dry", r"$e_{dry}$", ("d23_branch_512", "(5.12)"), ("d23_branch_521", "(5.21)"), path,
+                 caption, ylabel=r"$\hat d_{23}^{\,0}$", ylim=(0, cfg.get("d23_max", 6)))
 
 
 def glass(df, cfg, path, caption):
@@ -151,3 +142,52 @@ def draw(df, cfg, path, caption):
     {"gaptime": gaptime, "restitution": restitution, "map": outcome_map, "closed_times": closed_times,
      "closed_restitution": closed_restitution, "closed_regimes": closed_regimes,
      "glass": glass}[cfg["kind"]](df, cfg, path, caption)
+
+
+MARK = {"RK2 (paper)": "s", "RK4 fixed": "D", "DOP54": "o", "batched DOP54": "*", "RK45": "^",
+        "DOP853": "v", "LSODA": "P", "Radau": "X"}
+
+
+def work_precision(df, path, caption):
+    scenes = list(dict.fromkeys(df["scene"]))
+    fig, axes = plt.subplots(1, len(scenes), figsize=(3.3 * len(scenes), 3.6), sharey=True)
+    methods = list(dict.fromkeys(df["method"]))
+    colors = dict(zip(methods, plt.get_cmap("tab10")(np.arange(len(methods)))))
+    for ax, sc in zip(np.atleast_1d(axes), scenes):
+        d = df[df["scene"] == sc]
+        for m in methods:
+            g = d[d["method"] == m]
+            # a run that produced no e (the method failed) is drawn at 100 % error, ringed
+            failed = g["err_e12"].isna() | (g["err_e23"].isna() & d["err_e23"].notna().any())
+            err = g[["err_e12", "err_e23"]].max(axis=1).where(~failed, 1.0).clip(lower=1e-16)
+            ax.loglog(err, g["wall"], marker=MARK.get(m, "o"), color=colors[m], ms=4, lw=1, label=m)
+            bad = failed | ~g["outcome_right"].astype(bool)
+            ax.loglog(err[bad], g["wall"][bad], "o", mfc="none", mec="r", ms=9)
+        ax.set(title=sc, xlabel="relative error of e12, e23")
+    np.atleast_1d(axes)[0].set_ylabel("wall time per trajectory (s)")
+    np.atleast_1d(axes)[0].plot([], [], "o", mfc="none", mec="r", label="wrong outcome or failed")
+    np.atleast_1d(axes)[-1].legend(fontsize=6, loc="upper right")
+    fig.tight_layout(rect=(0, 0.06, 1, 1))
+    _save(fig, path, caption)
+
+
+def stability(df, path, caption):
+    grids = list(dict.fromkeys(df["grid"]))
+    fig, axes = plt.subplots(2, len(grids), figsize=(5 * len(grids), 6.4), squeeze=False)
+    kinds = [("misclassified", "-", "misclassified"), ("missed_contact", "--", "step through h_min"),
+             ("separation_missed_or_late", ":", "separation missed/late"),
+             ("gap_nonpositive", "-.", "gap <= 0"), ("undetermined", (0, (1, 3)), "undetermined")]
+    for j, gname in enumerate(grids):
+        d = df[df["grid"] == gname]
+        for i, (fixed, xl) in enumerate(((True, "step dt"), (False, "rtol"))):
+            ax = axes[i, j]
+            sel = d[d["method"].isin(["RK2 (paper)", "RK4 fixed"]) == fixed]
+            for m, g in sel.groupby("method", sort=False):
+                for col, ls, lab in kinds:
+                    ax.semilogx(g["setting"], g[col], ls=ls, marker=MARK.get(m, "o"), ms=4,
+                                label=f"{m}: {lab}")
+            ax.set(xlabel=xl, ylabel="fraction of points", title=f"{gname} scene ({'fixed' if fixed else 'adaptive'} steps)",
+                   ylim=(-0.02, 1.02))
+            ax.legend(fontsize=5.5, ncol=2)
+    fig.tight_layout(rect=(0, 0.04, 1, 1))
+    _save(fig, path, caption)

@@ -10,9 +10,9 @@
 # stays together.
 
 # %%
-import pandas as pd
 import matplotlib.pyplot as plt
 
+from stokescradle.io import read_table
 from stokescradle import simulate
 
 for hf23 in (1.0, 2.0):
@@ -31,7 +31,7 @@ for hf23 in (1.0, 2.0):
 # %%
 fig, ax = plt.subplots(1, 2, figsize=(10, 3.6), sharey=True)
 for a, name in zip(ax, ("fig05", "fig06")):
-    d = pd.read_csv(f"figures/{name}.csv")
+    d = read_table(name)
     a.plot(d["St"], d["e12"], label=r"$e_{12}$")
     a.plot(d["St"], d["e23"], "--", label=r"$e_{23}$")
     if name == "fig06":

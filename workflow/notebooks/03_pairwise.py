@@ -10,10 +10,10 @@
 
 # %%
 import numpy as np
-import pandas as pd
 import matplotlib.pyplot as plt
 
 from stokescradle import pairwise as pw
+from stokescradle.io import read_table
 from stokescradle import simulate
 
 for St, e in ((4.0, 1.0), (5.0, 0.9), (12.0, 0.5)):
@@ -35,7 +35,7 @@ sts = float(pw.St_s(0.05, 1.0))
 d = np.logspace(-6, -2, 9)
 ts = pw.t_s(sts * (1 + d), 0.05, 1.0)
 print("fitted exponent:", np.polyfit(np.log(d), np.log(ts), 1)[0])
-d10 = pd.read_csv("figures/fig10.csv")
+d10 = read_table("fig10")
 fig, ax = plt.subplots(figsize=(6, 3.6))
 for hm, g in d10.groupby("h_min"):
     ax.plot(g["St_over_St_s"], g["t_s"], label=rf"$\hat t_s$, $\hat h_{{min}}={hm:g}$")

@@ -9,9 +9,9 @@
 # at some moment and the final state is different (FS/FA, FS/NC, FS/RNC).
 
 # %%
-import pandas as pd
 import matplotlib.pyplot as plt
 
+from stokescradle.io import read_table
 from stokescradle import simulate
 
 for St in (6, 8, 10, 12, 16):
@@ -29,7 +29,7 @@ fig, ax = plt.subplots(1, 2, figsize=(11, 4), sharey=True)
 colors = {"FA": "k", "NC": "tab:blue", "RNC": "0.6", "FS": "gold", "FS/FA": "saddlebrown",
           "FS/NC": "lightblue", "FS/RNC": "tan", "undetermined": "red"}
 for a, name in zip(ax, ("fig14", "fig15")):
-    d = pd.read_csv(f"figures/{name}.csv")
+    d = read_table(name)
     for row in d.itertuples(index=False):
         a.plot([row.St_lo, row.St_hi], [row.d23, row.d23], color=colors[row.outcome], lw=6,
                solid_capstyle="butt")

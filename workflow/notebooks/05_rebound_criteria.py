@@ -9,9 +9,9 @@
 # The largest applies.
 
 # %%
-import pandas as pd
 import matplotlib.pyplot as plt
 
+from stokescradle.io import read_table
 from stokescradle import PRESETS, simulate
 from stokescradle import pairwise as pw
 
@@ -35,7 +35,7 @@ r = simulate(St=3.0, Pg=69.4 / 3.0, e_dry=0.99, hf23=1534 / 412, h23_0=10 / 412,
 print(r.outcome, round(r.e12, 4), round(r.e23, 4))
 fig, ax = plt.subplots(1, 2, figsize=(10, 3.6), sharey=True)
 for a, name in zip(ax, ("fig17", "fig18")):
-    t = pd.read_csv(f"figures/{name}.csv")
+    t = read_table(name)
     for curve, g in t.groupby("curve", sort=False):
         a.plot(g["St"], g["e12"], label=f"e12, {curve}")
         a.plot(g["St"], g["e23"], "--", label=f"e23, {curve}")

@@ -4,7 +4,12 @@
 # One collision is an event-driven integration: smooth phases between hard contacts, events located
 # on the dense output, and an end decided by a certificate from the invariants, not by a clock.
 # Here the same scene is integrated by the project's Dormand–Prince 5(4) and by scipy's steppers
-# driving the same events, and the error against a tight reference is set against the cost.
+# driving the same events, and the error against a tight reference is set against the cost. A step
+# $h$ is accepted when the embedded error estimate satisfies
+#
+# $$\Big\| \frac{h \sum_i E_i k_i}{\mathrm{atol} + \mathrm{rtol}\,|y|} \Big\|_{\mathrm{rms}} \le 1,$$
+#
+# so the local error is $O(h^5)$ and the step grows like $\mathrm{rtol}^{1/5}$.
 
 # %%
 import time

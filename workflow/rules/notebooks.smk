@@ -7,12 +7,13 @@ rule notebook:
     input:
         script="workflow/scripts/render_notebook.py",
         notebook="workflow/notebooks/{name}.py",
-        package=package_sources("batch") + package_sources("io"),
+        package=sorted(set(package_sources("batch") + package_sources("io"))),
         tables=expand("figures/{fig}.csv", fig=FIGS),
     output:
         report("figures/notebooks/{name}.html", category="Notebooks"),
     params:
-        timeout=config["notebooks"]["cell_timeout"],
+        cell_timeout=config["notebooks"]["cell_timeout"],
+        timeout=config["notebooks"]["timeout"],
     log:
         "figures/logs/notebooks/{name}.log",
     benchmark:

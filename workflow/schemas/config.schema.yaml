@@ -1,7 +1,7 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
 description: stokescradle workflow configuration
 type: object
-required: [solver, paper_method, paper_method_scan, notebooks, figures]
+required: [solver, paper_method, paper_method_scan, notebooks, methods, figures]
 definitions:
   range:
     type: object
@@ -37,11 +37,17 @@ properties:
     properties:
       dt: {type: number, exclusiveMinimum: 0, maximum: 0.1}
       T: {type: number, exclusiveMinimum: 0}
+  methods:
+    type: object
+    required: [repeats, work_precision, stability]
+    properties:
+      repeats: {type: integer, minimum: 1}
   notebooks:
     type: object
-    required: [cell_timeout]
+    required: [cell_timeout, timeout]
     properties:
       cell_timeout: {type: integer, minimum: 1}
+      timeout: {type: integer, minimum: 1}
   paper_method_scan:
     type: object
     required: [dt, T]

@@ -1,0 +1,25 @@
+# Speed against accuracy (work-precision) and where the methods fail (stability).
+
+rule methods_study:
+    input:
+        script="workflow/scripts/methods.py",
+        package=sorted(set(package_sources("precision") + package_sources("plotting"))),
+    output:
+        csv="figures/{study}.csv",
+        pdf=report("figures/{study}.pdf", category="Methods"),
+    params:
+        study=lambda wc: wc.study,
+        repeats=config["methods"]["repeats"],
+        caption=lambda wc: config["methods"][wc.study]["caption"],
+    wildcard_constraints:
+        study="work_precision|stability",
+    log:
+        "figures/logs/{study}.log",
+    benchmark:
+        "figures/benchmarks/{study}.tsv"
+    threads: 1
+    resources:
+        runtime=30,
+        mem_mb=1000,
+    script:
+        "../scripts/methods.py"
