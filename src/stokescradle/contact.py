@@ -39,10 +39,6 @@ class Rebound:
         """Event function: positive before contact, zero at contact, negative past it."""
         return h - self.h_crit(v)
 
-    @property
-    def velocity_dependent(self) -> bool:
-        return self.Pg is not None or self.c_e is not None
-
 
 def collide(v_ij: float, v_jk: float, e_dry: float) -> tuple[float, float]:
     """Eq. (4.3a,b): instantaneous hard-sphere collision of the closing pair i-j (equal spheres).

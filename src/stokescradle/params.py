@@ -86,9 +86,6 @@ class Collision:
             object.__setattr__(self, k, v)
         object.__setattr__(self, "criterion", crit)
 
-    def with_(self, **changes) -> "Collision":
-        return replace(self, **changes)
-
 
 @dataclass(frozen=True)
 class Physical:
