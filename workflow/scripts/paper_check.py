@@ -18,5 +18,6 @@ with open(sm.log[0], "w") as log:
     if bad:
         sys.exit(f"paper check: {len(bad)} verdict(s) differ from config/paper_numbers.yaml "
                  f"(see {sm.log[0]}):\n" + "\n".join(bad))
+    df = df.drop(columns="expect")          # recorded in config/paper_numbers.yaml
     write_csv(df, sm.output.csv)
     write_text(to_markdown(df), sm.output.md)
