@@ -65,30 +65,39 @@ def restitution(df, cfg, path, caption):
 
 
 def outcome_map(df, cfg, path, caption):
+    """Outcome regions between the grid lines: where two neighbouring lines cross the same
+    sequence of outcomes, each region is the polygon through its bisected edges on both lines
+    (so boundaries are straight between lines, not stepped); elsewhere each line's segments fill
+    half the band on its side."""
     y = cfg["y"]["name"]
-    ys = np.sort(df[y].unique())
-    dy = np.diff(ys).min() if len(ys) > 1 else 1.0
+    lines = [(yv, g.sort_values("St_lo")) for yv, g in df.groupby(y)]
     fig, ax = plt.subplots(figsize=(6.4, 4.6))
     seen = set()
-    for row in df.itertuples(index=False):
-        yv, lo, hi, out = getattr(row, y), row.St_lo, row.St_hi, row.outcome
-        # rows overlap by 2 % so that no viewer draws a seam between them
-        ax.fill_between([lo, hi], yv - 0.51 * dy, yv + 0.51 * dy, facecolor=FILL[out], edgecolor="none",
-                        hatch=HATCH.get(out), hatchcolor=HATCH_COLOR.get(out, "k"),
-                        label=None if out in seen else out, lw=0)
+
+    def patch(xs, ys, out):
+        ax.fill(xs, ys, facecolor=FILL[out], edgecolor=FILL[out], lw=0.3, hatch=HATCH.get(out),
+                hatchcolor=HATCH_COLOR.get(out, "k"), label=None if out in seen else out)
         seen.add(out)
-    # boundaries as curves through the bisected points
-    b = df.sort_values([y, "St_lo"])
-    edges = {}
-    for yv, g in b.groupby(y):
-        g = g.sort_values("St_lo")
-        for a, c in zip(g.itertuples(index=False), list(g.itertuples(index=False))[1:]):
-            edges.setdefault((a.outcome, c.outcome), []).append((c.St_lo, yv))
-    for pts in edges.values():
-        pts = np.array(sorted(pts, key=lambda p: p[1]))
-        ax.plot(pts[:, 0], pts[:, 1], color="#d95f02", lw=1.0)
+
+    for (ya, a), (yb, b) in zip(lines, lines[1:]):
+        if list(a["outcome"]) == list(b["outcome"]):
+            for ra, rb in zip(a.itertuples(index=False), b.itertuples(index=False)):
+                patch([ra.St_lo, ra.St_hi, rb.St_hi, rb.St_lo], [ya, ya, yb, yb], ra.outcome)
+        else:
+            ym = 0.5 * (ya + yb)
+            for yv, g, y2 in ((ya, a, ym), (yb, b, ym)):
+                for r in g.itertuples(index=False):
+                    patch([r.St_lo, r.St_hi, r.St_hi, r.St_lo], [yv, yv, y2, y2], r.outcome)
+    # the boundaries: the bisected edges, joined from line to line while the sequence is kept
+    for (ya, a), (yb, b) in zip(lines, lines[1:]):
+        if list(a["outcome"]) == list(b["outcome"]):
+            for ea, eb in zip(a["St_lo"].iloc[1:], b["St_lo"].iloc[1:]):
+                ax.plot([ea, eb], [ya, yb], color="#d95f02", lw=1.0)
+    for yv, g in lines:
+        ax.plot(g["St_lo"].iloc[1:], np.full(len(g) - 1, yv), "|", color="#d95f02", ms=5)
+    ax.plot([], [], "|", color="#d95f02", label="bisected boundary")
     ax.set(xlabel=r"$St$", ylabel=SYMBOL.get(y, y), xlim=(df["St_lo"].min(), df["St_hi"].max()),
-           ylim=(ys[0] - dy / 2, ys[-1] + dy / 2))
+           ylim=(lines[0][0], lines[-1][0]))
     ax.legend(fontsize=8, loc="upper right", framealpha=0.9, edgecolor="k")
     fig.tight_layout(rect=(0, 0.05, 1, 1))
     _save(fig, path, caption)
