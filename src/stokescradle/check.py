@@ -27,24 +27,16 @@ from scipy.optimize import brentq
 from . import pairwise as pw
 from .figures import scene_kwargs
 from .outcome import simulate
-from .params import PRESETS, Collision
+from .params import PRESETS, Collision, resolve_Pg
 from .rk2 import simulate_rk2
 
 
-def _collision(kw):
-    kw = {k: v for k, v in kw.items() if k not in ("rtol", "atol", "v_rest")}
-    if "Pg_ref" in kw:
-        kw["Pg"] = kw.pop("Pg_ref") / kw["St"]
-    return Collision(**kw)
-
-
 def _run(kw, method, pm):
+    kw = resolve_Pg(kw, kw["St"])
     if method == "converged":
-        skw = dict(kw)
-        if "Pg_ref" in skw:
-            skw["Pg"] = skw.pop("Pg_ref") / skw["St"]
-        return simulate(record=False, **skw)
-    return simulate_rk2(_collision(kw), dt=pm["dt"], T=pm["T"])
+        return simulate(record=False, **kw)
+    c = Collision(**{k: v for k, v in kw.items() if k not in ("rtol", "atol", "v_rest")})
+    return simulate_rk2(c, dt=pm["dt"], T=pm["T"])
 
 
 def _label(r, by):

@@ -31,6 +31,16 @@ def _finite(name, value):
     return value
 
 
+def resolve_Pg(kw: dict, St) -> dict:
+    """Keywords with ``Pg_ref`` (fixed spheres and liquid, varying impact speed) replaced by the
+    dimensionless glass-transition pressure at this St: Pg = Pg_ref / St, Eq. (6.7)."""
+    if "Pg_ref" not in kw:
+        return kw
+    kw = dict(kw)
+    kw["Pg"] = kw.pop("Pg_ref") / St
+    return kw
+
+
 @dataclass(frozen=True)
 class Collision:
     """One three-sphere collision in dimensionless form (§4).

@@ -12,6 +12,7 @@ import numpy as np
 import pandas as pd
 
 from .batch import simulate_many
+from .params import resolve_Pg
 
 COLUMNS = ["St", "outcome", "e12", "e23", "e12_s", "n_contacts", "t_end"]
 LABELS = {
@@ -26,11 +27,8 @@ def _many(St, kw, progress=False):
     """simulate_many at these St (scalar keywords shared, array keywords per point); a
     ``Pg_ref`` keyword means fixed spheres and liquid with varying impact speed, Pg = Pg_ref / St
     (Eq. 6.7)."""
-    kw = dict(kw)
     St = np.asarray(St, float)
-    if "Pg_ref" in kw:
-        kw["Pg"] = np.asarray(kw.pop("Pg_ref"), float) / St
-    return simulate_many(St=St, progress=progress, **kw)
+    return simulate_many(St=St, progress=progress, **resolve_Pg(kw, St))
 
 
 def bisect(lo, hi, kw, xtol, by="outcome", relative=False, keep=None):
