@@ -1,6 +1,7 @@
 # Parameters of every figure, from its caption and text (Davis 2019).  Dimensionless unless named.
 solver: {rtol: 1.0e-10, atol: 1.0e-12, v_rest: 1.0e-4}
 paper_method: {dt: 0.001, T: 20.0}     # fixed-step RK2 (§4): step and final time used by the check
+paper_check: {chunks: 2}               # jobs the quoted numbers are dealt over
 
 figures:
   fig03:

@@ -1,4 +1,5 @@
-"""The batched solver against the scalar one, and critical_St against the closed form."""
+"""simulate_many against simulate and against an independent integrator; critical_St against the
+closed form and the paper check's converged transitions."""
 import numpy as np
 import pytest
 
@@ -26,6 +27,21 @@ def test_batched_equals_scalar_on_reduced_map(name):
         assert row.n_contacts == r.n_contacts
 
 
+@pytest.mark.parametrize("name", sorted(SCENES))
+def test_compiled_machine_equals_scipy_dop853_on_reduced_map(name):
+    """The same events and certificate driven by scipy's DOP853 (an independent Runge-Kutta
+    pair and interpolant, in Python): same outcome everywhere on the grid, e within 1e-7."""
+    sc = dict(SCENES[name])
+    St, (yname, ys) = sc.pop("St"), sc.pop("y")
+    S, Y = np.meshgrid(St[::2], ys)
+    df = simulate_many(St=S.ravel(), **{yname: Y.ravel()}, **sc)
+    for row in df.itertuples(index=False):
+        r = simulate(St=row.St, record=False, method="DOP853", rtol=1e-12, atol=1e-14,
+                     **{yname: getattr(row, yname)}, **sc)
+        assert row.outcome == r.outcome
+        assert row.e12 == pytest.approx(r.e12, abs=1e-7) and row.e23 == pytest.approx(r.e23, abs=1e-7)
+
+
 def test_simulate_many_broadcasts_and_validates():
     df = simulate_many(St=[4.0, 8.0], h_min=0.05, hf23=2.0)
     assert list(df.columns[:9]) == ["St", "h_min", "Pg", "c_e", "e_dry", "hf23", "d23", "h23_0", "doublet"]
@@ -36,13 +52,38 @@ def test_simulate_many_broadcasts_and_validates():
 
 def test_critical_St_of_an_isolated_pair_is_St_s():
     sts = float(pw.St_s(0.05, 0.9))
-    out = critical_St([3.0, 3.2], [3.5, 4.0], rtol=1e-6, by="separated12", h_min=0.05, e_dry=0.9, d23=1e9)
+    out = critical_St([3.0, 3.2], [3.5, 4.0], St_rtol=1e-6, by="separated12", h_min=0.05, e_dry=0.9, d23=1e9)
     assert np.allclose(out["St"], sts, rtol=1e-6)
 
 
 @pytest.mark.parametrize("lo,hi", [(4.0, 6.0), (4.5, 5.0), (3.0, 9.0)])
 def test_critical_St_does_not_depend_on_the_bracket(lo, hi):
     """Figure 5's FA/NC transition, as recorded by the paper check (converged 4.7554)."""
-    out = critical_St(lo, hi, rtol=1e-6, h_min=0.05, e_dry=1.0, hf23=1.0)
+    out = critical_St(lo, hi, St_rtol=1e-6, h_min=0.05, e_dry=1.0, hf23=1.0)
     assert out["St"].iloc[0] == pytest.approx(4.755398, rel=2e-6)
     assert (out["below"].iloc[0], out["above"].iloc[0]) == ("FA", "NC")
+
+
+SOLVER = dict(rtol=1e-10, atol=1e-12, v_rest=1e-4)
+TRANSITIONS = {   # the paper check's converged values (figures/paper_check.csv; its bisection to 1e-5)
+    "fig05.St_FA_NC": (dict(h_min=0.05, e_dry=1.0, hf23=1.0), "outcome", 4.7553978, [(4.0, 6.0), (4.7, 4.9)]),
+    "fig06.St_FA_RNC": (dict(h_min=0.05, e_dry=1.0, hf23=2.0), "outcome", 4.78344822, [(4.0, 5.5), (4.7, 4.9)]),
+    "fig06.St_RNC_FS": (dict(h_min=0.05, e_dry=1.0, hf23=2.0), "outcome", 6.07161808, [(5.5, 7.0), (6.0, 6.2)]),
+    "fig14.St_FA_NC": (dict(h_min=0.05, e_dry=0.9, hf23=1.0, d23=3.0), "ultimate", 5.1896553, [(4.5, 6.5), (5.0, 5.3)]),
+    "fig15.St_FA_RNC": (dict(h_min=0.05, e_dry=0.9, hf23=2.0, d23=3.0), "ultimate", 5.34618473, [(4.5, 6.0), (5.3, 5.4)]),
+    "fig15.St_RNC_FS": (dict(h_min=0.05, e_dry=0.9, hf23=2.0, d23=3.0), "ultimate", 6.56907749, [(6.0, 7.5), (6.5, 6.6)]),
+    "fig17.St_FA_RNC": (dict(preset="fig17-chrome", h23_0_um=10.0), "outcome", 1.78375149, [(1.0, 2.5), (1.7, 1.9)]),
+    "fig17.St_RNC_FS": (dict(preset="fig17-chrome", h23_0_um=10.0), "outcome", 3.7036171, [(3.0, 5.0), (3.6, 3.8)]),
+}
+
+
+@pytest.mark.parametrize("name", sorted(TRANSITIONS))
+def test_critical_St_gives_the_paper_checks_converged_transitions(name):
+    from stokescradle.figures import scene_kwargs
+    scene, by, recorded, brackets = TRANSITIONS[name]
+    kw = scene_kwargs(scene, SOLVER)
+    lo, hi = np.array(brackets).T
+    out = critical_St(lo, hi, St_rtol=1e-6, by=by, **kw)
+    St = out["St"].to_numpy()
+    assert St.max() - St.min() <= 2e-6 * St.min()            # whatever the starting bracket
+    assert St == pytest.approx(recorded, abs=1e-5)

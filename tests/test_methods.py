@@ -4,8 +4,8 @@ import pytest
 
 from stokescradle import Collision, simulate
 from stokescradle import pairwise as pw
-from stokescradle.integrate import Settings, Stats, advance
-from stokescradle.outcome import _Scene
+from stokescradle.integrate import Settings
+from stokescradle.outcome import run
 from stokescradle.rk2 import simulate_rk2
 
 GRID = [dict(St=St, h_min=hm, e_dry=e, hf23=hf, d23=d)
@@ -68,12 +68,13 @@ def test_fixed_step_methods_converge_at_their_order(scheme, order):
 
 
 def test_dop54_has_design_order_five_on_a_smooth_phase():
-    c = Collision(St=6.0, h_min=0.05, e_dry=1.0)
-    scene = _Scene(c, 1e-4, 0.0)
+    """The compiled machine with its error control off (fixed steps dt) on t <= 0.5, where no
+    event occurs (1-2 closing in its film, 2-3 outside)."""
+    c = Collision(St=6.0, h_min=0.05, e_dry=1.0, d23=4.0)
 
-    def run(dt):
-        s = Settings(rtol=1e30, atol=1e30, max_step=dt)   # error control off: fixed steps dt
-        stop = advance(scene.rhs(None), [1.0, 1.0, 1.0, 0.0], 0.0, 0.5, [], s, Stats(), h=dt, record=False)
-        return stop.y
-    ratio = _smooth_phase_error_ratio(run, (0.025, 0.0125, 0.00625))     # measured 4.93
-    assert np.log2(ratio) == pytest.approx(5, abs=0.2)
+    def state(dt):
+        r = run(c, Settings(rtol=1e30, atol=1e30, max_step=dt, first_step=dt), t_max=0.5)
+        assert r.reason == "t_max" and len(r.events) == 1 and r.t[-1] == pytest.approx(0.5, abs=1e-14)
+        return r.h12[-1], r.h23[-1], r.v12[-1], r.v23[-1]
+    ratio = _smooth_phase_error_ratio(state, (0.025, 0.0125, 0.00625))
+    assert np.log2(ratio) == pytest.approx(5, abs=0.2)       # measured 4.93

@@ -1,18 +1,19 @@
-"""One adaptive Runge-Kutta integrator with dense output and exact event location.
+"""Event location on a scipy.integrate OdeSolver's dense output, and the integrator settings.
 
-Dormand-Prince 5(4) (the tableau, error estimate and quartic continuous extension of
-scipy.integrate.RK45), with the event handling that an event-driven collision needs.  It knows
-nothing about spheres: it advances ``dy/dt = fun(y)`` and stops at the first zero of any event
-function ``g(y)`` crossed in that event's direction (events are plain callables with an optional
-``direction`` attribute, as in scipy's ``solve_ivp``).
+The project's own integrator is the compiled Dormand-Prince 5(4) of :mod:`stokescradle.machine`.
+This module drives, for comparison, any scipy OdeSolver ("RK45", "DOP853", "Radau", "LSODA"; the
+baseline of the benchmarks and the work-precision study) with the same event handling: it advances
+``dy/dt = fun(y)`` and stops at the first zero of any event function ``g(y)`` crossed in that
+event's direction (events are plain callables with an optional ``direction`` attribute, as in
+scipy's ``solve_ivp``).
 
 Event location is exact to the interpolant: every step samples each event function at
 ``n_samples`` points of the dense output, brackets the first crossing and refines it with Brent's
 method to ``xtol`` in time.  An event that sits at zero at the start of a segment (a pair that has
 just bounced off its contact gap) takes its sign from the direction the flow moves it, and a
 return to zero within the step (a bounce of any height, however small) is found by a geometric
-search towards the start of the step.  Steps on which the right-hand side is not finite are
-rejected and shortened, so the state never crosses a singularity of the force law.
+search towards the start of the step.  A step on which the solver fails or the state is not
+finite (a gap through zero) ends the run: the method failed.
 """
 from __future__ import annotations
 
@@ -21,22 +22,6 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.optimize import brentq
 
-_C = np.array([0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1])
-_A = [np.array(r) for r in ([], [1 / 5], [3 / 40, 9 / 40], [44 / 45, -56 / 15, 32 / 9],
-                            [19372 / 6561, -25360 / 2187, 64448 / 6561, -212 / 729],
-                            [9017 / 3168, -355 / 33, 46732 / 5247, 49 / 176, -5103 / 18656])]
-_B = np.array([35 / 384, 0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84])
-_E = np.array([-71 / 57600, 0, 71 / 16695, -71 / 1920, 17253 / 339200, -22 / 525, 1 / 40])
-_P = np.array([
-    [1, -8048581381 / 2820520608, 8663915743 / 2820520608, -12715105075 / 11282082432],
-    [0, 0, 0, 0],
-    [0, 131558114200 / 32700410799, -68118460800 / 10900136933, 87487479700 / 32700410799],
-    [0, -1754552775 / 470086768, 14199869525 / 1410260304, -10690763975 / 1880347072],
-    [0, 127303824393 / 49829197408, -318862633887 / 49829197408, 701980252875 / 199316789632],
-    [0, -282668133 / 205662961, 2019193451 / 616988883, -1453857185 / 822651844],
-    [0, 40617522 / 29380423, -110615467 / 29380423, 69997945 / 29380423]])
-ORDER = 5
-
 
 @dataclass
 class Settings:
@@ -44,11 +29,12 @@ class Settings:
 
     rtol: float = 1e-10
     atol: float = 1e-12
-    xtol: float = 1e-14          # event time, relative to the step
-    n_samples: int = 8           # event-function samples per step
+    xtol: float = 1e-14          # event time, relative to the step (scipy steppers; the machine: XTOL)
+    n_samples: int = 8           # event-function samples per step (the machine: N_SAMPLES)
     max_steps: int = 200_000
     max_step: float = np.inf
-    method: str = "DOP54"        # or a scipy.integrate OdeSolver: "RK45", "DOP853", "Radau", "LSODA"
+    first_step: float | None = None  # None: scipy's automatic choice
+    method: str = "DOP54"        # the compiled machine, or a scipy OdeSolver: "RK45", "DOP853", "Radau", "LSODA"
 
 
 @dataclass
@@ -71,21 +57,6 @@ class Stop:
     ys: list = field(default_factory=list)
 
 
-def _initial_step(fun, y0, f0, rtol, atol):
-    scale = atol + np.abs(y0) * rtol
-    d0, d1 = np.sqrt(np.mean((y0 / scale) ** 2)), np.sqrt(np.mean((f0 / scale) ** 2))
-    h0 = 1e-6 if d0 < 1e-5 or d1 < 1e-5 else 0.01 * d0 / d1
-    f1 = fun(y0 + h0 * f0)
-    d2 = np.sqrt(np.mean(((f1 - f0) / scale) ** 2)) / h0
-    h1 = max(1e-6, h0 * 1e-3) if max(d1, d2) <= 1e-15 else (0.01 / max(d1, d2)) ** (1 / ORDER)
-    return min(100 * h0, h1)
-
-
-def _dense(y0, h, K):
-    Q = K.T @ _P
-    return lambda s: y0 + h * (Q @ np.array([s, s * s, s ** 3, s ** 4]))
-
-
 def _start_sign(g, y0, f0):
     """(sign of g just after t0, whether g is zero at t0 to rounding)."""
     v = g(y0)
@@ -101,42 +72,6 @@ def _crossed(left, right, direction):
     if direction < 0:
         return left > 0 and right < 0
     return left * right < 0
-
-
-def _dop54_steps(fun, y, f, h, t, t_end, settings: Settings, stats: Stats):
-    """Accepted Dormand-Prince 5(4) steps: yields (t_old, h, y_new, interp, h_next)."""
-    rtol, atol, n = settings.rtol, settings.atol, len(y)
-    K = np.empty((7, y.size))
-    while True:
-        h = min(h, settings.max_step, t_end - t)
-        K[0] = f
-        ok = True
-        for i in range(1, 6):
-            K[i] = fun(y + h * (_A[i] @ K[:i]))
-            if not np.all(np.isfinite(K[i])):
-                ok = False
-                break
-        stats.nfev += i
-        if ok:
-            y_new = y + h * (_B @ K[:6])
-            f_new = fun(y_new)
-            stats.nfev += 1
-            ok = np.all(np.isfinite(f_new))
-        if not ok:
-            h *= 0.25
-            stats.rejected += 1
-            continue
-        K[6] = f_new
-        scale = atol + np.maximum(np.abs(y), np.abs(y_new)) * rtol
-        err = np.sqrt(np.sum((h * (_E @ K) / scale) ** 2) / n)
-        if err > 1.0:
-            h *= max(0.2, 0.9 * err ** (-1 / ORDER))
-            stats.rejected += 1
-            continue
-        stats.steps += 1
-        h_next = h * min(10.0, max(0.2, 0.9 * max(err, 1e-10) ** (-1 / ORDER)))
-        yield t, h, y_new, _dense(y, h, K.copy()), h_next
-        t, y, f, h = t + h, y_new, f_new, h_next
 
 
 def _scipy_steps(fun, y, t, t_end, settings: Settings, stats: Stats, h):
@@ -167,18 +102,13 @@ def advance(fun, y0, t0, t_end, events, settings: Settings, stats: Stats, h=None
 
     An event (other than ``just_fired``, the one handled at t0) that is zero at t0 and moving in
     its crossing direction fires at once: two events can fall within rounding of each other.
-    ``settings.method`` is "DOP54" (this module) or the name of a scipy OdeSolver ("RK45",
-    "DOP853", "Radau", "LSODA"), whose dense output then carries the same event location: the
-    baseline of the benchmarks and the work-precision study.
+    ``settings.method`` is the name of a scipy OdeSolver ("RK45", "DOP853", "Radau", "LSODA"),
+    whose dense output carries the event location.
     Returns a :class:`Stop` with the state there and, if ``record``, the accepted dense samples.
     """
-    rtol, atol = settings.rtol, settings.atol
     y, t = np.array(y0, float), float(t0)
     f = fun(y)
     stats.nfev += 1
-    if settings.method == "DOP54" and (h is None or not np.isfinite(h) or h <= 0):
-        h = _initial_step(fun, y, f, rtol, atol)
-        stats.nfev += 1
     starts = [_start_sign(g, y, f) for g in events]
     signs = [sg for sg, _ in starts]
     dirs = [getattr(g, "direction", 0) for g in events]
@@ -187,12 +117,10 @@ def advance(fun, y0, t0, t_end, events, settings: Settings, stats: Stats, h=None
             return Stop(t, y, k, "event", h, [], [])
     samples = np.arange(1, settings.n_samples + 1) / settings.n_samples
     ts, ys = ([t], [y.copy()]) if record else ([], [])
-    steps = (_dop54_steps(fun, y, f, h, t, t_end, settings, stats) if settings.method == "DOP54"
-             else _scipy_steps(fun, y, t, t_end, settings, stats, h))
-    for t_old, hs, y_new, interp, h in steps:
+    for t_old, hs, y_new, interp, h in _scipy_steps(fun, y, t, t_end, settings, stats, h):
         # First crossing of any event within this step.
         hit, s_hit = None, np.inf
-        vals_cache = [interp(s) for s in samples]
+        vals_cache = list(interp(samples).T)        # one call of the interpolant for all samples
         for k, g in enumerate(events):
             left, s_left = signs[k], 0.0
             for j, s in enumerate(samples):

@@ -34,6 +34,13 @@ End of the run (the certificate).  Between contacts K1, K2 are constant and E is
 
 Final restitution coefficients are then exact functions of K1, K2 (Eq. 5.1).  Time, step or event
 limits reached first give the outcome ``undetermined``.
+
+Where it is computed.  The machine is compiled once, in :mod:`stokescradle.machine` (its
+Dormand-Prince 5(4) with exact event location is the default ``method``).  For comparison with
+other integrators (``method`` = a scipy OdeSolver name: the benchmark baseline and the
+work-precision study), :func:`run` drives scipy's stepper through the same event location
+(:func:`stokescradle.integrate.advance`) and calls the same compiled right-hand side, events,
+contact chain, certificate and drift.
 """
 from __future__ import annotations
 
@@ -41,11 +48,11 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.optimize import brentq
 
-from .contact import collide
+from . import machine as M
+from .batch import machine_params, machine_settings
 from .integrate import Settings, Stats, advance
-from .lubrication import f_scalar, phi_scalar
+from .lubrication import f_scalar
 from .params import Collision
 
 PAIRS = ("12", "23")
@@ -82,148 +89,6 @@ class Result:
                     events=[list(e) for e in self.events])
 
 
-class _Scene:
-    """The physics a phase needs: right-hand sides, event functions and the certificate."""
-
-    def __init__(self, c: Collision, v_rest: float, v_zero: float):
-        self.c, self.St, self.e = c, c.St, c.e_dry
-        self.hf = (1.0, c.hf23)
-        self.crit = c.criterion
-        self.v_rest, self.v_zero = v_rest, v_zero
-
-    # -- right-hand sides -------------------------------------------------------------------
-    def rhs(self, glued):
-        St, hf23 = self.St, self.c.hf23
-        if glued is None:
-            def fun(y):
-                h12, h23, v12, v23 = y
-                if h12 <= 0.0 or h23 <= 0.0:
-                    return np.full(4, np.nan)
-                a, b = v12 * f_scalar(h12, 1.0), v23 * f_scalar(h23, hf23)
-                return np.array([-v12, -v23, (-a + 0.5 * b) / St, (-b + 0.5 * a) / St])
-            return fun
-        q = 1 - glued
-        hfq = self.hf[q]
-
-        def fun(y):
-            hq, vq = y[q], y[2 + q]
-            if hq <= 0.0:
-                return np.full(4, np.nan)
-            out = np.zeros(4)
-            out[q], out[2 + q] = -vq, -0.75 * vq * f_scalar(hq, hfq) / St
-            return out
-        return fun
-
-    # -- events -----------------------------------------------------------------------------
-    def events(self, glued):
-        evs = []
-        for p in (0, 1) if glued is None else (1 - glued,):
-            hf = self.hf[p]
-            film = (lambda y, p=p, hf=hf: y[p] - hf)
-            film.kind, film.pair, film.direction = "film", p, 0
-            crit = self.crit
-            contact = (lambda y, p=p: crit.gap_to_contact(y[p], y[2 + p]))
-            contact.kind, contact.pair, contact.direction = "contact", p, -1
-            evs += [film, contact]
-        return evs
-
-    def at_contact(self, y, p, glued):
-        return y[2 + p] > 0.0 and (glued == p or self.crit.gap_to_contact(y[p], y[2 + p]) <= 1e-12)
-
-    # -- certificate ------------------------------------------------------------------------
-    def verdict(self, y, glued):
-        """(sep12, sep23, v12_final, v23_final) if the final state is certain, else None."""
-        St, hf = self.St, self.hf
-        h, v = (y[0], y[1]), (y[2], y[3])
-        inside = (h[0] < hf[0], h[1] < hf[1])
-        if glued is not None:
-            q = 1 - glued
-            if not inside[q] or v[q] <= 0.0:
-                return None
-            K = 4.0 / 3.0 * St * v[q] - phi_scalar(h[q], hf[q])
-            if K + phi_scalar(max(self.crit.h_crit(v[q]), 1e-300), hf[q]) <= 0.0:
-                return False, False, 0.0, 0.0
-            return None
-        vz = self.v_zero
-        if not inside[0] and not inside[1]:
-            if v[0] <= vz and v[1] <= vz:
-                return True, True, v[0], v[1]
-            return None
-        if inside[0] and inside[1]:
-            return self._ellipse(y)
-        p = 0 if inside[0] else 1
-        q = 1 - p
-        Kp = St * v[p] - phi_scalar(h[p], hf[p])
-        Kq = St * v[q] + phi_scalar(h[p], hf[p]) / 2.0
-        if v[p] < 0.0 and Kp < 0.0:          # p escapes: both separate
-            if v[q] <= vz:
-                out = [True, True, 0.0, 0.0]
-                out[2 + p], out[2 + q] = Kp / St, Kq / St
-                return tuple(out)
-            return None
-        if v[p] > 0.0 and Kp + phi_scalar(max(self.crit.h_crit(v[p]), 1e-300), hf[p]) > 0.0:
-            return None                      # p may still reach contact
-        vq_final = (Kq + Kp / 2.0) / St      # p comes to rest where Phi_p = -K_p
-        if v[q] <= vz and vq_final <= vz:
-            out = [True, True, 0.0, 0.0]
-            out[p], out[2 + q] = False, vq_final
-            return tuple(out)
-        return None
-
-    def drift(self, y):
-        """Fast-forward over a drift: one pair p stalled in its film (|v_p| below the integrator's
-        resolution v_zero) while the other pair q, outside its film, closes.  p is put at its
-        rest gap h* (Phi_p(h*) = -K_p, so its invariant is kept exactly) and q at its final speed
-        (K_q + K_p/2)/St; nothing then acts until q's films touch, so jump there.  Returns
-        (dt, state, q) or None.
-
-        Just above some outcome boundaries (figures 14, 15) that drift lasts 10^4 to 10^6 time
-        units, and a stiff stalled pair would otherwise cost a step per time unit while its speed
-        wanders at the level of the tolerance.
-        """
-        St, hf = self.St, self.hf
-        inside = (y[0] < hf[0], y[1] < hf[1])
-        if inside[0] == inside[1]:
-            return None
-        p = 0 if inside[0] else 1
-        q = 1 - p
-        if abs(y[2 + p]) > self.v_zero:
-            return None
-        php = phi_scalar(y[p], hf[p])
-        Kp = St * y[2 + p] - php
-        vq = (St * y[2 + q] + php / 2.0 + Kp / 2.0) / St
-        dt = (y[q] - hf[q]) / vq if vq > self.v_zero else 0.0
-        if dt < 10.0 or -Kp >= 0.0:          # short drifts are simply integrated
-            return None
-        g = lambda h: phi_scalar(h, hf[p]) + Kp
-        lo, hi = y[p], y[p]
-        while g(lo) > 0.0:
-            lo *= 0.999
-        while g(hi) < 0.0:
-            hi = min(hf[p], hi * 1.001 + 1e-300)
-        h_star = brentq(g, lo, hi, xtol=1e-16, rtol=4 * np.finfo(float).eps) if lo < hi else lo
-        if h_star <= self.crit.h_crit(0.0):
-            return None
-        out = y.copy()
-        out[p], out[2 + p], out[2 + q] = h_star, 0.0, vq
-        out[q] = hf[q]
-        return dt, out, q
-
-    def _ellipse(self, y):
-        St = self.St
-        h12, h23, v12, v23 = y
-        u = np.array([phi_scalar(h12, 1.0), phi_scalar(h23, self.hf[1])])
-        K = St * np.array([v12, v23]) - np.array([u[0] - u[1] / 2, u[1] - u[0] / 2])
-        u_star = -(4.0 / 3.0) * np.array([K[0] + K[1] / 2, K[1] + K[0] / 2])
-        E = v12 * v12 + v12 * v23 + v23 * v23
-        r = 4.0 / 3.0 * St * math.sqrt(E)
-        hc = max(self.crit.h_crit(math.sqrt(4.0 * E / 3.0)), 1e-300)
-        floor = np.array([phi_scalar(hc, 1.0), phi_scalar(hc, self.hf[1])])
-        if np.all(u_star + r < 0.0) and np.all(u_star - r > floor):
-            return False, False, 0.0, 0.0
-        return None
-
-
 def simulate(St, h_min=None, e_dry=1.0, hf23=1.0, d23=0.0, h23_0=None, doublet=False, *, Pg=None,
              c_e=None, rebound="single", rtol=1e-10, atol=1e-12, t_max=1e6, max_events=10_000,
              v_rest=1e-4, t_out=None, record=True, method="DOP54") -> Result:
@@ -245,11 +110,39 @@ def simulate(St, h_min=None, e_dry=1.0, hf23=1.0, d23=0.0, h23_0=None, doublet=F
 def run(c: Collision, settings: Settings, t_max=1e6, max_events=10_000, v_rest=1e-4, t_out=None,
         record=True) -> Result:
     """:func:`simulate` for a validated :class:`Collision`."""
-    scene = _Scene(c, v_rest, v_zero=10.0 * (settings.atol + settings.rtol))
+    if settings.method == "DOP54":
+        out = M.run_one(machine_params(c), float(c.h23_0), bool(c.doublet),
+                        machine_settings(settings, t_max, max_events, v_rest, t_out), bool(record))
+        status, sep12, sep23, v12f, v23f, full_sep, e12_s, n_contacts, t_end, nfev, ev, tr = out
+        events = tuple((float(t), PAIRS[int(p)], M.KINDS[int(k)]) for t, p, k in ev)
+        reason = M.STATUS[status]
+    else:
+        verdict, full_sep, e12_s, n_contacts, t_end, nfev, events, tr, reason = _run_scipy(
+            c, settings, t_max, max_events, v_rest, t_out, record)
+        sep12, sep23, v12f, v23f = verdict if verdict is not None else (False, False, 0.0, 0.0)
+    if reason != "certified":
+        outcome, e12, e23 = "undetermined", math.nan, math.nan
+    else:
+        outcome = LABELS[(bool(sep12), bool(sep23))]
+        if full_sep and outcome != "FS":
+            outcome = "FS/" + outcome
+        e12 = abs(v12f) if sep12 else 0.0
+        e23 = abs(v23f) if sep23 else 0.0
+    tr = np.asarray(tr, dtype=float).reshape(-1, 5)
+    return Result(outcome=outcome, e12=float(e12), e23=float(e23), e12_s=float(e12_s),
+                  events=events, t=tr[:, 0].copy(), h12=tr[:, 1].copy(), h23=tr[:, 2].copy(),
+                  v12=tr[:, 3].copy(), v23=tr[:, 4].copy(), t_end=float(t_end),
+                  n_contacts=int(n_contacts), nfev=int(nfev), reason=reason, params=c)
+
+
+def _run_scipy(c: Collision, settings: Settings, t_max, max_events, v_rest, t_out, record):
+    """The machine of :func:`stokescradle.machine.run_one`, driven by a scipy OdeSolver."""
+    P = machine_params(c)
+    v_zero = 10.0 * (settings.atol + settings.rtol)
     stats = Stats()
     y = np.array([1.0, c.h23_0, 1.0, 0.0])
-    t, h_step = 0.0, None
-    glued = 1 if c.doublet else None
+    t, h_step = 0.0, settings.first_step
+    glued = 1 if c.doublet else -1
     events = [(0.0, "12", "touch")]
     if c.h23_0 <= c.hf23:
         events.append((0.0, "23", "touch"))
@@ -258,22 +151,21 @@ def run(c: Collision, settings: Settings, t_max=1e6, max_events=10_000, v_rest=1
     e12_s = math.nan
     verdict, t_verdict, reason = None, math.nan, "certified"
     t_stop = t_max if t_out is None else max(t_out, 0.0)
-
-    jump = None
+    jump, fired = None, None
+    pairs = np.empty(1000, np.int64)
 
     def certify(tt, yy):
         nonlocal verdict, t_verdict, jump
         if verdict is None:
-            verdict = scene.verdict(yy, glued)
-            if verdict is not None:
-                t_verdict = tt
-            elif glued is None and t_out is None:
-                jump = scene.drift(yy)
-                if jump is not None:
+            have, *v = M.verdict(P, tuple(yy), glued, v_zero)
+            if have:
+                verdict, t_verdict = tuple(v), tt
+            elif glued < 0 and t_out is None:
+                dt, q, y_jump = M.drift(P, tuple(yy), v_zero)
+                if q >= 0:
+                    jump = dt, np.array(y_jump), q
                     return True
         return verdict is not None and (t_out is None or tt >= t_out)
-
-    fired = None
 
     def take_jump():
         """Apply the drift fast-forward found by certify; False if it would pass t_max."""
@@ -290,9 +182,12 @@ def run(c: Collision, settings: Settings, t_max=1e6, max_events=10_000, v_rest=1
         return True
 
     while True:
-        evs = scene.events(glued)
-        stop = advance(scene.rhs(glued), y, t, min(t_max if verdict is None else t_stop, t_max), evs,
-                       settings, stats, h=h_step, callback=certify, record=record, just_fired=fired)
+        ks = [k for k in range(4) if glued < 0 or k // 2 == 1 - glued]
+        evs = [_event(c, k) for k in ks]
+        fun = _rhs(c, glued)
+        stop = advance(fun, y, t, min(t_max if verdict is None else t_stop, t_max), evs,
+                       settings, stats, h=h_step, callback=certify, record=record,
+                       just_fired=None if fired is None else ks.index(fired))
         ts += stop.ts
         ys += stop.ys
         t, y, h_step = stop.t, stop.y.copy(), stop.h_next
@@ -305,23 +200,24 @@ def run(c: Collision, settings: Settings, t_max=1e6, max_events=10_000, v_rest=1
         if stop.reason != "event":
             reason = stop.reason if stop.reason != "t_end" else "t_max"
             break
-        ev = evs[stop.event]
-        p = ev.pair
-        fired = stop.event if ev.kind == "film" else None
-        if ev.kind == "film":
+        k = ks[stop.event]
+        p = k // 2
+        fired = k if k % 2 == 0 else None
+        if k % 2 == 0:
             opening = y[2 + p] < 0.0
             events.append((t, PAIRS[p], "separate" if opening else "touch"))
             if opening:
                 if p == 0 and math.isnan(e12_s):
                     e12_s = -y[2]
-                other = 1 - p
-                if contacted and y[other] >= scene.hf[other]:
+                if contacted and y[1 - p] >= (1.0, c.hf23)[1 - p]:
                     full_sep = True
         else:
-            y, glued, k = _collide_chain(scene, y, p, glued, t, events)
+            y_new, glued, kc = M.chain(P, v_rest, tuple(y), p, glued, pairs)
+            y = np.array(y_new)
+            events += [(t, PAIRS[int(q)], "contact") for q in pairs[:abs(kc)]]
             contacted = True
-            n_contacts += k
-            if k < 0:
+            n_contacts += abs(kc)
+            if kc < 0:
                 reason = "chain"
                 break
         if len(events) > max_events:
@@ -330,46 +226,48 @@ def run(c: Collision, settings: Settings, t_max=1e6, max_events=10_000, v_rest=1
         if certify(t, y):
             if verdict is not None or not take_jump():
                 break
-
-    if verdict is None:
-        outcome, e12, e23 = "undetermined", math.nan, math.nan
-    else:
-        sep12, sep23, v12f, v23f = verdict
-        outcome = LABELS[(sep12, sep23)]
-        if full_sep and outcome != "FS":
-            outcome = "FS/" + outcome
-        e12 = abs(v12f) if sep12 else 0.0
-        e23 = abs(v23f) if sep23 else 0.0
+    if verdict is None and reason == "certified":
+        reason = "t_max"
+    if verdict is not None:
+        reason = "certified"
         t = t_verdict if t_out is None else t
-    arr = np.array(ys) if ys else np.empty((0, 4))
-    return Result(outcome=outcome, e12=float(e12), e23=float(e23), e12_s=float(e12_s),
-                  events=tuple(events), t=np.array(ts), h12=arr[:, 0], h23=arr[:, 1], v12=arr[:, 2],
-                  v23=arr[:, 3], t_end=float(t), n_contacts=abs(n_contacts), nfev=stats.nfev,
-                  reason=reason, params=c)
+    tr = [(tt, *yy) for tt, yy in zip(ts, ys)]
+    return verdict, full_sep, e12_s, n_contacts, t, stats.nfev, tuple(events), tr, reason
 
 
-def _collide_chain(scene: _Scene, y, p, glued, t, events, limit=1000):
-    """Apply (4.3) to pair p, then to any pair left at its contact gap and closing, in turn.
+def _rhs(c: Collision, glued):
+    """The right-hand side of :func:`stokescradle.machine.deriv` in plain Python: a scipy stepper
+    calls it once per stage, and a numba dispatch from Python costs as much as the arithmetic."""
+    St, hf23 = c.St, c.hf23
+    if glued < 0:
+        def fun(y):
+            h12, h23, v12, v23 = y
+            if h12 <= 0.0 or h23 <= 0.0:
+                return np.full(4, np.nan)
+            a, b = v12 * f_scalar(h12, 1.0), v23 * f_scalar(h23, hf23)
+            return np.array([-v12, -v23, (-a + 0.5 * b) / St, (-b + 0.5 * a) / St])
+        return fun
+    q = 1 - glued
+    hfq = (1.0, hf23)[q]
 
-    Returns (state, glued pair or None, number of contacts); a negative count means the chain
-    did not end within ``limit`` collisions.
-    """
-    e = scene.e
-    for k in range(1, limit + 1):
-        q = 1 - p
-        vb = y[2 + p]
-        v_p, v_q = collide(vb, y[2 + q], e)
-        pushed = y[q] < scene.hf[q] and v_q > 0.0
-        if glued != p and vb <= scene.v_rest and pushed:
-            y[2 + p], y[2 + q] = 0.0, y[2 + q] + 0.5 * vb   # (4.3) with e_dry = 0
-            glued = p
-        else:
-            y[2 + p], y[2 + q] = v_p, v_q
-            if glued == p:
-                glued = None
-        events.append((t, PAIRS[p], "contact"))
-        nxt = [r for r in (q, p) if scene.at_contact(y, r, glued)]
-        if not nxt:
-            return y, glued, k
-        p = nxt[0]
-    return y, glued, -limit
+    def fun(y):
+        hq, vq = y[q], y[2 + q]
+        if hq <= 0.0:
+            return np.full(4, np.nan)
+        out = np.zeros(4)
+        out[q], out[2 + q] = -vq, -0.75 * vq * f_scalar(hq, hfq) / St
+        return out
+    return fun
+
+
+def _event(c: Collision, k):
+    """Event k of :func:`stokescradle.machine.event` as a plain callable for :func:`advance`."""
+    p = k // 2
+    if k % 2 == 0:
+        hf = (1.0, c.hf23)[p]
+        g = (lambda y: y[p] - hf)
+    else:
+        gap = c.criterion.gap_to_contact
+        g = (lambda y: gap(y[p], y[2 + p]))
+    g.direction = -1 if k % 2 else 0
+    return g

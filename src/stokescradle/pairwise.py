@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 from scipy import integrate, optimize
 
-from .lubrication import approach_integral
+from .lubrication import approach_integral, phi_scalar
 
 _QUAD = dict(epsabs=0.0, epsrel=1e-12, limit=400)
 
@@ -34,7 +34,7 @@ def _scalar_tc(St, h_min):
     stc = float(St_c(h_min))
     if St <= stc:
         return np.inf
-    integrand = lambda h: 1.0 / (1.0 - float(approach_integral(h)) / St)
+    integrand = lambda h: 1.0 / (1.0 + phi_scalar(h, 1.0) / St)        # S(h) = -Phi(h)
     return integrate.quad(integrand, h_min, 1.0, **_QUAD)[0]
 
 
@@ -43,7 +43,7 @@ def _scalar_rebound_time(St, h_min, e_dry):
     eps = e_dry * (1.0 - float(St_s(h_min, e_dry)) / St)
     if eps <= 0.0:
         return np.inf
-    integrand = lambda h: 1.0 / (eps + float(approach_integral(h)) / St)
+    integrand = lambda h: 1.0 / (eps - phi_scalar(h, 1.0) / St)
     # Near St_s the integrand peaks in a layer of width (3 St eps)**(1/3) below h = 1, since
     # S(h) ~ (1 - h)**3 / 3 there: split the range so that quad resolves it.
     x = min(0.5 * (1.0 - h_min), (3.0 * St * eps) ** (1.0 / 3.0))

@@ -13,8 +13,9 @@ how far scipy's DOP853 at rtol 1e-12 (driving the same events) is from it.
 
 Methods: the paper's fixed-step midpoint rule and fixed-step RK4 (several steps; contact applied at
 the first step past the criterion, outcome read at a final time), scipy's RK45, DOP853, LSODA and
-Radau steppers with the same exact event location, and this project's scalar and batched DOP54
-(several tolerances).  Errors: relative error of e12 and e23 (absolute where the reference is 0),
+Radau steppers with the same exact event location, and this project's compiled DOP54, called once
+per point (``simulate``) and over a batch of 64 identical points (``simulate_many``, "batched";
+several tolerances).  Errors: relative error of e12 and e23 (absolute where the reference is 0),
 absolute error of the first 1-2 contact and of the first separation, and whether the outcome is
 right.  Cost: median wall time of ``repeats`` runs in this process, and right-hand-side evaluations.
 """

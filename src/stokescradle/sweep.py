@@ -63,16 +63,17 @@ def bisect(lo, hi, kw, xtol, by="outcome", relative=False, keep=None):
     return 0.5 * (lo + hi), la, lb
 
 
-def critical_St(lo, hi, rtol=1e-6, by="outcome", **kw):
-    """Stokes numbers of an outcome change, bisected to ``rtol`` relative, batched over brackets.
+def critical_St(lo, hi, St_rtol=1e-6, by="outcome", **kw):
+    """Stokes numbers of an outcome change, bisected to ``St_rtol`` relative, batched over brackets.
 
-    ``lo``/``hi`` are scalars or arrays (one bracket each; other keywords broadcast with them).
+    ``lo``/``hi`` are scalars or arrays (one bracket each; other keywords, those of
+    :func:`stokescradle.simulate_many` including its ``rtol``/``atol``, broadcast with them).
     Returns a DataFrame with columns St, below, above (one row per bracket, input order).
     """
     lo, hi = np.broadcast_arrays(np.atleast_1d(np.asarray(lo, float)), np.atleast_1d(np.asarray(hi, float)))
     n = lo.size
     kw = {k: (np.broadcast_to(v, (n,)).copy() if np.ndim(v) else v) for k, v in kw.items()}
-    St, la, lb = bisect(lo.copy(), hi.copy(), kw, rtol, by=by, relative=True)
+    St, la, lb = bisect(lo.copy(), hi.copy(), kw, St_rtol, by=by, relative=True)
     return pd.DataFrame(dict(St=St, below=la, above=lb))
 
 

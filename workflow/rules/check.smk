@@ -1,37 +1,43 @@
-# The paper check: every quoted number, converged and with the paper's RK2 (one job per entry,
-# gathered into one table); the gather fails the run when a verdict differs from its `expect`.
+# The paper check: every quoted number, converged and with the paper's RK2 (the entries dealt
+# round-robin over `paper_check.chunks` jobs, gathered into one table); the gather fails the run
+# when a verdict differs from its `expect`.
 import yaml
 
 with open("config/paper_numbers.yaml") as _fh:
-    PAPER_NUMBERS = {e["id"]: e for e in yaml.safe_load(_fh)}
+    PAPER_NUMBERS = yaml.safe_load(_fh)
+CHECK_CHUNKS = int(config["paper_check"]["chunks"])
 
 
-rule paper_check_entry:
+rule paper_check_part:
     input:
-        script="workflow/scripts/paper_check_entry.py",
+        script="workflow/scripts/paper_check_part.py",
+        numbers="config/paper_numbers.yaml",
         package=package_sources("check"),
     output:
-        temp("figures/paper_check/{id}.json"),
+        temp("figures/paper_check/part{k}.json"),
     params:
-        entry=lambda wc: PAPER_NUMBERS[wc.id],
+        entries=lambda wc: PAPER_NUMBERS[int(wc.k)::CHECK_CHUNKS],
         solver=config["solver"],
         paper_method=config["paper_method"],
     log:
-        "figures/logs/paper_check/{id}.log",
+        "figures/logs/paper_check/part{k}.log",
     benchmark:
-        "figures/benchmarks/paper_check/{id}.tsv"
+        "figures/benchmarks/paper_check/part{k}.tsv"
+    wildcard_constraints:
+        k="[0-9]+",
     threads: 1
     resources:
         runtime=20,
         mem_mb=500,
     script:
-        "../scripts/paper_check_entry.py"
+        "../scripts/paper_check_part.py"
 
 
 rule paper_check:
     input:
         script="workflow/scripts/paper_check.py",
-        entries=expand("figures/paper_check/{id}.json", id=PAPER_NUMBERS),
+        numbers="config/paper_numbers.yaml",
+        parts=expand("figures/paper_check/part{k}.json", k=range(CHECK_CHUNKS)),
     output:
         csv=report("figures/paper_check.csv", caption="../report/check.rst", category="Paper check"),
         md="figures/paper_check.md",

@@ -1,7 +1,7 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
 description: stokescradle workflow configuration
 type: object
-required: [solver, paper_method, paper_method_scan, notebooks, methods, figures]
+required: [solver, paper_method, paper_check, paper_method_scan, notebooks, methods, figures]
 definitions:
   range:
     type: object
@@ -31,6 +31,12 @@ properties:
       rtol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3}
       atol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3}
       v_rest: {type: number, exclusiveMinimum: 0, maximum: 1.0e-2}
+  paper_check:
+    type: object
+    required: [chunks]
+    additionalProperties: false
+    properties:
+      chunks: {type: integer, minimum: 1}
   paper_method:
     type: object
     required: [dt, T]

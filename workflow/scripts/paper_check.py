@@ -2,16 +2,20 @@
 import json
 import sys
 
+import yaml
+
 from stokescradle.check import changed_verdicts, table, to_markdown
 from stokescradle.io import write_csv, write_text
 
 sm = snakemake  # noqa: F821
 with open(sm.log[0], "w") as log:
     rows = []
-    for path in sm.input.entries:
+    for path in sm.input.parts:
         with open(path) as fh:
-            rows.append(json.load(fh))
-    df = table(rows)
+            rows += json.load(fh)
+    with open(sm.input.numbers) as fh:
+        order = {e["id"]: i for i, e in enumerate(yaml.safe_load(fh))}
+    df = table(sorted(rows, key=lambda r: order[r["id"]]))
     bad = changed_verdicts(df)
     for line in bad:
         print(line, file=log)
