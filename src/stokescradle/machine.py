@@ -15,10 +15,12 @@ zero at the start of a phase takes its sign from the direction of the flow, and 
 that is its crossing direction.  Steps whose right-hand side is not finite (a gap through zero)
 are rejected and shortened.
 
-Why compiled: the machine is a scalar loop of a few hundred floating-point operations per step
-with branches per trajectory.  In numpy (vectorised over trajectories) it cost ~5 us per
-trajectory-step in array overhead; compiled, a whole figure-14 trajectory takes ~0.1 ms
-(``benchmarks/bench_maps.py`` measures both against scipy's solve_ivp stepper).
+Why compiled: the machine is a scalar loop of a few hundred floating-point operations per step,
+with branches that differ from trajectory to trajectory.  Vectorised over trajectories in numpy it
+cost about 5 us per trajectory-step in array overhead; compiled, a step costs about 0.25 us and a
+whole figure-14 trajectory about 45 us at rtol 1e-8 (``benchmarks/bench_maps.py``).  State,
+parameters and settings are passed as tuples, not arrays: a numba array argument costs two atomic
+reference-count operations per call, which in the inner loop tripled the run time.
 
 Parameter vector ``P`` (one per trajectory): St, e_dry, hf23, h_min, 1/Pg, c_e (0 = criterion
 off).  Settings vector ``S``: rtol, atol, v_rest, v_zero, t_max, max_events, max_steps, t_out
@@ -63,6 +65,9 @@ _D = ((1.0, -8048581381 / 2820520608, 8663915743 / 2820520608, -12715105075 / 11
       (0.0, -282668133 / 205662961, 2019193451 / 616988883, -1453857185 / 822651844),
       (0.0, 40617522 / 29380423, -110615467 / 29380423, 69997945 / 29380423))
 
+# Compiled once and cached on disk (__pycache__).  The few functions called on every step and
+# stage are inlined into the loop at numba's level; the rest are left to LLVM, which inlines them
+# as it sees fit (all take scalars and tuples, so calls carry no reference counting).
 jit = njit(cache=True)
 inline = njit(cache=True, inline="always")
 
@@ -138,14 +143,14 @@ def _direction(k):
     return -1.0 if k % 2 == 1 else 0.0
 
 
-@inline
+@jit
 def _set(y, i, v):
     """y with component i replaced (y is an immutable 4-tuple)."""
     return (v if i == 0 else y[0], v if i == 1 else y[1], v if i == 2 else y[2], v if i == 3 else y[3])
 
 
 # -- hard contacts, certificate, drift --------------------------------------------------------
-@inline
+@jit
 def at_contact(P, y, r, glued):
     return y[2 + r] > 0.0 and (glued == r or y[r] - h_crit(P, y[2 + r]) <= 1e-12)
 
@@ -178,7 +183,7 @@ def chain(P, v_rest, y, p, glued, pairs):
     return y, glued, -pairs.size
 
 
-@inline
+@jit
 def verdict(P, y, glued, v_zero):
     """(certain, sep12, sep23, v12_final, v23_final): the certificate of
     :mod:`stokescradle.outcome`."""
@@ -233,7 +238,7 @@ def verdict(P, y, glued, v_zero):
     return none
 
 
-@inline
+@jit
 def drift(P, y, v_zero):
     """Fast-forward over a drift (:mod:`stokescradle.outcome`): one pair p stalled in its film,
     the other q outside it and closing.  Returns (dt, q, state at q's film edge); q = -1 when
@@ -268,31 +273,31 @@ def drift(P, y, v_zero):
 
 
 # -- integrator pieces ------------------------------------------------------------------------
-@inline
+@jit
 def _comb(y, h, c, k0, k1, k2, k3, k4, k5):
     """y + h (c0 k0 + ... + c5 k5)."""
     return (y[0] + h * _dot6(c, 0, k0, k1, k2, k3, k4, k5), y[1] + h * _dot6(c, 1, k0, k1, k2, k3, k4, k5),
             y[2] + h * _dot6(c, 2, k0, k1, k2, k3, k4, k5), y[3] + h * _dot6(c, 3, k0, k1, k2, k3, k4, k5))
 
 
-@inline
+@jit
 def _dot6(c, d, k0, k1, k2, k3, k4, k5):
     return c[0] * k0[d] + c[1] * k1[d] + c[2] * k2[d] + c[3] * k3[d] + c[4] * k4[d] + c[5] * k5[d]
 
 
-@inline
+@jit
 def _qdot(d, j, k0, k1, k2, k3, k4, k5, k6):
     return (k0[d] * _D[0][j] + k1[d] * _D[1][j] + k2[d] * _D[2][j] + k3[d] * _D[3][j]
             + k4[d] * _D[4][j] + k5[d] * _D[5][j] + k6[d] * _D[6][j])
 
 
-@inline
+@jit
 def _qrow(d, k0, k1, k2, k3, k4, k5, k6):
     return (_qdot(d, 0, k0, k1, k2, k3, k4, k5, k6), _qdot(d, 1, k0, k1, k2, k3, k4, k5, k6),
             _qdot(d, 2, k0, k1, k2, k3, k4, k5, k6), _qdot(d, 3, k0, k1, k2, k3, k4, k5, k6))
 
 
-@inline
+@jit
 def _coeffs(k0, k1, k2, k3, k4, k5, k6):
     """Q[d][j] = sum_m K_m[d] D[m][j]: the quartic interpolant's coefficients."""
     return (_qrow(0, k0, k1, k2, k3, k4, k5, k6), _qrow(1, k0, k1, k2, k3, k4, k5, k6),
@@ -310,7 +315,7 @@ def _dense(y0, h, Q, s):
             y0[3] + h * (Q[3][0] * s + Q[3][1] * s2 + Q[3][2] * s3 + Q[3][3] * s4))
 
 
-@inline
+@jit
 def _root_fn(mode, P, k, y0, h, Q, c0, c1, s):
     if mode == 0:                                      # event k on the dense output
         return event(P, k, _dense(y0, h, Q, s))
@@ -394,7 +399,7 @@ def _locate(P, k, y0, h, Q, s_a, s_b, left_sign):
     return _brent(0, P, k, y0, h, Q, 0.0, 0.0, s_a, s_b, XTOL)
 
 
-@inline
+@jit
 def _norm(x, y0, y1, rtol, atol):
     acc = 0.0
     for d in range(4):

@@ -98,7 +98,7 @@ def work_precision(scenes=tuple(SCENES), repeats=3, batch=64, T=None):
         c = Collision(**sc)
         for scheme, label in (("midpoint", "RK2 (paper)"), ("rk4", "RK4 fixed")):
             for dt in FIXED_STEPS:
-                r, wall = _timed(lambda: simulate_rk2(c, dt=dt, T=T_end, scheme=scheme), 1)
+                r, wall = _timed(lambda: simulate_rk2(c, dt=dt, T=T_end, scheme=scheme), repeats)
                 e12 = r.e12          # for the isolated pair the final speed is the separation speed
                 rows.append(dict(scene=name, method=label, setting=dt, wall=wall,
                                  nfev=(2 if scheme == "midpoint" else 4) * round(T_end / dt),

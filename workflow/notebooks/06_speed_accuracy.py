@@ -3,8 +3,8 @@
 #
 # One collision is an event-driven integration: smooth phases between hard contacts, events located
 # on the dense output, and an end decided by a certificate from the invariants, not by a clock.
-# Here the same scene is integrated by the project's Dormand–Prince 5(4) and by scipy's steppers
-# driving the same events, and the error against a tight reference is set against the cost. A step
+# Here the same scene is integrated by the project's compiled Dormand–Prince 5(4)
+# (`stokescradle.machine`) and by scipy's steppers driving the same events from Python, and the error against a tight reference is set against the cost. A step
 # $h$ is accepted when the embedded error estimate satisfies
 #
 # $$\Big\| \frac{h \sum_i E_i k_i}{\mathrm{atol} + \mathrm{rtol}\,|y|} \Big\|_{\mathrm{rms}} \le 1,$$
@@ -39,7 +39,8 @@ ax.set(xlabel=r"$|e_{23}$ error$|$", ylabel="RHS evaluations")
 ax.legend()
 
 # %% [markdown]
-# Many points at once: `simulate_many` advances every trajectory in one vectorised pass per step.
+# Many points at once: `simulate_many` runs every trajectory through the same compiled machine in
+# one loop, without returning to Python between points.
 
 # %%
 St = np.linspace(3, 10, 200)
