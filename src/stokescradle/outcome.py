@@ -39,8 +39,9 @@ Where it is computed.  The machine is compiled once, in :mod:`stokescradle.machi
 Dormand-Prince 5(4) with exact event location is the default ``method``).  For comparison with
 other integrators (``method`` = a scipy OdeSolver name: the benchmark baseline and the
 work-precision study), :func:`run` drives scipy's stepper through the same event location
-(:func:`stokescradle.integrate.advance`) and calls the same compiled right-hand side, events,
-contact chain, certificate and drift.
+(:func:`stokescradle.integrate.advance`) and calls the same compiled contact chain, certificate and
+drift; its right-hand side and event functions are the same formulas in plain Python, because a
+numba call from Python costs as much as their arithmetic.
 """
 from __future__ import annotations
 
