@@ -22,6 +22,10 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.optimize import brentq
 
+from .machine import _crossed as _compiled_crossed
+
+_crossed = _compiled_crossed.py_func   # the same rule, at Python speed for Python callers
+
 
 @dataclass
 class Settings:
@@ -64,14 +68,6 @@ def _start_sign(g, y0, f0):
         return np.sign(v), False
     d = 1e-7 / (1.0 + np.max(np.abs(f0)))
     return np.sign(g(y0 + d * f0) - g(y0 - d * f0)), True
-
-
-def _crossed(left, right, direction):
-    if direction > 0:
-        return left < 0 and right > 0
-    if direction < 0:
-        return left > 0 and right < 0
-    return left * right < 0
 
 
 def _scipy_steps(fun, y, t, t_end, settings: Settings, stats: Stats, h):

@@ -272,6 +272,17 @@ def drift(P, y, v_zero):
     return dt, q, _set(_set(y, 2 + q, vq), q, film(P, q))
 
 
+@jit
+def certify(P, y, glued, v_zero, may_jump):
+    """:func:`verdict`, and if the end is not certain yet (in a free phase, ``may_jump``) a
+    :func:`drift` to fast-forward over: (certain, sep12, sep23, v12_final, v23_final, dt, q, state)."""
+    have, s12, s23, v12f, v23f = verdict(P, y, glued, v_zero)
+    dt, q, y_jump = -1.0, -1, y
+    if not have and glued < 0 and may_jump:
+        dt, q, y_jump = drift(P, y, v_zero)
+    return have, s12, s23, v12f, v23f, dt, q, y_jump
+
+
 # -- integrator pieces ------------------------------------------------------------------------
 @jit
 def _comb(y, h, c, k0, k1, k2, k3, k4, k5):
@@ -508,29 +519,17 @@ def run_one(P, h23_0, doublet, S, record):
             n_tr += 1
         while hit < 0:
             h = min(h, S[MAX_STEP], t_end - t)
+            # a stage at a gap through zero is not finite, and that propagates to k6
             k0 = fy
             k1 = deriv(P, glued, _comb(y, h, _A1, k0, _ZERO4, _ZERO4, _ZERO4, _ZERO4, _ZERO4))
-            k2 = k3 = k4 = k5 = k6 = _NAN4
-            n_st = 1
-            if _finite(k1):
-                k2 = deriv(P, glued, _comb(y, h, _A2, k0, k1, _ZERO4, _ZERO4, _ZERO4, _ZERO4))
-                n_st = 2
-                if _finite(k2):
-                    k3 = deriv(P, glued, _comb(y, h, _A3, k0, k1, k2, _ZERO4, _ZERO4, _ZERO4))
-                    n_st = 3
-                    if _finite(k3):
-                        k4 = deriv(P, glued, _comb(y, h, _A4, k0, k1, k2, k3, _ZERO4, _ZERO4))
-                        n_st = 4
-                        if _finite(k4):
-                            k5 = deriv(P, glued, _comb(y, h, _A5, k0, k1, k2, k3, k4, _ZERO4))
-                            n_st = 5
-            nfev += n_st
-            ok = _finite(k5)
-            if ok:
-                y_new = _comb(y, h, _B, k0, k1, k2, k3, k4, k5)
-                k6 = deriv(P, glued, y_new)
-                nfev += 1
-                ok = _finite(k6)
+            k2 = deriv(P, glued, _comb(y, h, _A2, k0, k1, _ZERO4, _ZERO4, _ZERO4, _ZERO4))
+            k3 = deriv(P, glued, _comb(y, h, _A3, k0, k1, k2, _ZERO4, _ZERO4, _ZERO4))
+            k4 = deriv(P, glued, _comb(y, h, _A4, k0, k1, k2, k3, _ZERO4, _ZERO4))
+            k5 = deriv(P, glued, _comb(y, h, _A5, k0, k1, k2, k3, k4, _ZERO4))
+            y_new = _comb(y, h, _B, k0, k1, k2, k3, k4, k5)
+            k6 = deriv(P, glued, y_new)
+            nfev += 6
+            ok = _finite(k6)
             if not ok:
                 h *= 0.25
                 continue
@@ -593,15 +592,11 @@ def run_one(P, h23_0, doublet, S, record):
                     n_tr += 1
             t, y, fy, h = t + h, y_new, k6, h_next
             # is the end certain (or a drift to fast-forward)?
-            stop_now = False
             if not have:
-                have, sep12, sep23, vf12, vf23 = verdict(P, y, glued, v_zero)
+                have, sep12, sep23, vf12, vf23, jump_dt, jump_q, y_jump = certify(P, y, glued, v_zero, not has_out)
                 if have:
                     t_verdict = t
-                elif glued < 0 and not has_out:
-                    jump_dt, jump_q, y_jump = drift(P, y, v_zero)
-                    stop_now = jump_q >= 0
-            if stop_now or (have and (not has_out or t >= t_out)):
+            if jump_q >= 0 or (have and (not has_out or t >= t_out)):
                 reason = _CB
                 break
             if t >= t_end:
@@ -645,12 +640,10 @@ def run_one(P, h23_0, doublet, S, record):
                 status = ST_MAX_EVENTS
                 break
             if not have:
-                have, sep12, sep23, vf12, vf23 = verdict(P, y, glued, v_zero)
+                have, sep12, sep23, vf12, vf23, jump_dt, jump_q, y_jump = certify(P, y, glued, v_zero, not has_out)
                 if have:
                     t_verdict = t
-                elif glued < 0 and not has_out:
-                    jump_dt, jump_q, y_jump = drift(P, y, v_zero)
-                    take = jump_q >= 0
+                take = jump_q >= 0
             if have and (not has_out or t >= t_out):
                 break
         if take:

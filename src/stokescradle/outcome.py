@@ -158,14 +158,12 @@ def _run_scipy(c: Collision, settings: Settings, t_max, max_events, v_rest, t_ou
     def certify(tt, yy):
         nonlocal verdict, t_verdict, jump
         if verdict is None:
-            have, *v = M.verdict(P, tuple(yy), glued, v_zero)
+            have, *v, dt, q, y_jump = M.certify(P, tuple(yy), glued, v_zero, t_out is None)
             if have:
                 verdict, t_verdict = tuple(v), tt
-            elif glued < 0 and t_out is None:
-                dt, q, y_jump = M.drift(P, tuple(yy), v_zero)
-                if q >= 0:
-                    jump = dt, np.array(y_jump), q
-                    return True
+            elif q >= 0:
+                jump = dt, np.array(y_jump), q
+                return True
         return verdict is not None and (t_out is None or tt >= t_out)
 
     def take_jump():
