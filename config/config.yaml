@@ -45,6 +45,7 @@ figures:
     St: {start: 2.0, stop: 12.0, num: 21}
     xtol: 1.0e-4
     chunks: 2
+    y_levels: 6                 # lines added where a region begins or ends between two lines
     y: {name: h_min, start: 0.01, stop: 0.1, num: 10}
     scene: {e_dry: 1.0, hf23: 2.0}
   fig09:
@@ -83,6 +84,7 @@ figures:
     St: {start: 3.0, stop: 10.0, num: 15}
     xtol: 1.0e-4
     chunks: 2
+    y_levels: 6                 # lines added where a region begins or ends between two lines
     y: {name: d23, start: 0.0, stop: 4.0, num: 11}
     scene: {h_min: 0.05, e_dry: 0.9, hf23: 1.0}
   fig15:
@@ -91,6 +93,7 @@ figures:
     St: {start: 3.0, stop: 10.0, num: 15}
     xtol: 1.0e-4
     chunks: 2
+    y_levels: 6                 # lines added where a region begins or ends between two lines
     y: {name: d23, start: 0.0, stop: 4.0, num: 11}
     scene: {h_min: 0.05, e_dry: 0.9, hf23: 2.0}
   fig16:

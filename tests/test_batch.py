@@ -87,3 +87,19 @@ def test_critical_St_gives_the_paper_checks_converged_transitions(name):
     St = out["St"].to_numpy()
     assert St.max() - St.min() <= 2e-6 * St.min()            # whatever the starting bracket
     assert St == pytest.approx(recorded, abs=1e-5)
+
+
+def test_map_lines_are_added_only_where_a_region_begins_or_ends():
+    """Figure 15's scene: the RNC region ends between d23 = 1 and 2 (its edge runs along d23), the
+    lines d23 = 2 and 3 cross the same outcomes.  With y_levels = 4 every such edge is bracketed by
+    lines 1/16 apart, and nothing is added between 2 and 3."""
+    from stokescradle.sweep import outcome_map
+    segs, bounds = outcome_map(np.linspace(5.0, 7.0, 5), "d23", np.array([1.0, 2.0, 3.0]), xtol=1e-3,
+                               y_levels=4, h_min=0.05, e_dry=0.9, hf23=2.0)
+    lines = {y: list(g.sort_values("St_lo")["outcome"]) for y, g in segs.groupby("d23")}
+    ys = sorted(lines)
+    changes = [(a, b) for a, b in zip(ys, ys[1:]) if lines[a] != lines[b]]
+    assert changes and all(b - a == pytest.approx(1 / 16) for a, b in changes)
+    assert not [y for y in ys if 2.0 < y < 3.0]
+    assert any("RNC" in lines[a] and "RNC" not in lines[b] for a, b in changes)
+    assert set(bounds["d23"]) <= set(ys)

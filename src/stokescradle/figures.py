@@ -47,27 +47,34 @@ def gaptime(cfg, solver):
     return pd.concat(rows, ignore_index=True)
 
 
-def restitution(cfg, solver, label="sweep"):
+def restitution(cfg, solver):
     tables = []
     for i, curve in enumerate(cfg["curves"]):
         kw = scene_kwargs(dict(cfg.get("scene", {}), **curve), solver)
-        pts, _ = sweep_St(grid(cfg["St"]), xtol=cfg["xtol"], label=f"{label}:{i}", **kw)
+        pts, _ = sweep_St(grid(cfg["St"]), xtol=cfg["xtol"], **kw)
         pts.insert(0, "curve", curve.get("label", str(i)))
         tables.append(pts)
     return pd.concat(tables, ignore_index=True)
 
 
-def outcome_segments(cfg, solver, label="map", part=(0, 1)):
-    """Segments of the map's lines y[k::n] for part = (k, n): the chunks of a scatter/gather,
-    which concatenate (sorted by y, then St) to exactly the unchunked table."""
+def outcome_segments(cfg, solver, part=(0, 1)):
+    """Segments of the map for part = (k, n): the k-th of n contiguous blocks of the intervals
+    between grid lines (with both end lines, and the lines the y refinement adds inside).  The
+    chunks of a scatter/gather; gathered by :func:`sort_segments`, which drops the end lines that
+    two blocks share, they are exactly the unchunked table."""
     kw = scene_kwargs(cfg["scene"], solver)
     k, n = part
-    segs, _ = outcome_map(grid(cfg["St"]), cfg["y"]["name"], grid(cfg["y"])[k::n], xtol=cfg["xtol"],
-                          label=label, **kw)
+    ys = grid(cfg["y"])
+    i0, i1 = k * (ys.size - 1) // n, (k + 1) * (ys.size - 1) // n
+    if i1 <= i0:
+        return sort_segments(pd.DataFrame(columns=[cfg["y"]["name"], "St_lo", "St_hi", "outcome"]), cfg)
+    segs, _ = outcome_map(grid(cfg["St"]), cfg["y"]["name"], ys[i0:i1 + 1], xtol=cfg["xtol"],
+                          y_levels=int(cfg.get("y_levels", 0)), **kw)
     return sort_segments(segs, cfg)
 
 
 def sort_segments(df, cfg):
+    df = df.drop_duplicates(ignore_index=True)
     return df.sort_values([cfg["y"]["name"], "St_lo"], kind="stable").reset_index(drop=True)
 
 
@@ -113,13 +120,13 @@ def glass(cfg):
     return pd.concat(rows, ignore_index=True)
 
 
-def table(cfg, solver, label, part=(0, 1)):
+def table(cfg, solver, part=(0, 1)):
     kind = cfg["kind"]
     if kind == "gaptime":
         return gaptime(cfg, solver)
     if kind == "restitution":
-        return restitution(cfg, solver, label)
+        return restitution(cfg, solver)
     if kind == "map":
-        return outcome_segments(cfg, solver, label, part)
+        return outcome_segments(cfg, solver, part)
     return {"closed_times": closed_times, "closed_restitution": closed_restitution,
             "closed_regimes": closed_regimes, "glass": glass}[kind](cfg)

@@ -58,8 +58,8 @@ def read_table(name, start="."):
 
 
 def write_chunk(fig, cfg, solver, k, n, csv_path):
-    """One chunk (lines k, k + n, ...) of a map figure's table."""
-    write_csv(table(cfg, solver, label=f"{fig}[{k}/{n}]", part=(k, n)), csv_path)
+    """One chunk (the k-th of n blocks of grid intervals) of a map figure's table."""
+    write_csv(table(cfg, solver, part=(k, n)), csv_path)
 
 
 def write_figure(fig, cfg, solver, csv_path, json_path, pdf_path, parts=None):
@@ -68,7 +68,7 @@ def write_figure(fig, cfg, solver, csv_path, json_path, pdf_path, parts=None):
         df = sort_segments(pd.concat([pd.read_csv(p, keep_default_na=False) for p in parts],
                                      ignore_index=True), cfg)
     else:
-        df = table(cfg, solver, label=fig)
+        df = table(cfg, solver)
     write_csv(df, csv_path)
     write_json(dict(figure=fig, parameters=cfg, solver=solver, package="stokescradle",
                     version=__version__, rows=len(df)), json_path)

@@ -77,7 +77,7 @@ def critical_St(lo, hi, St_rtol=1e-6, by="outcome", **kw):
     return pd.DataFrame(dict(St=St, below=la, above=lb))
 
 
-def sweep_St(St_grid, xtol=1e-4, label="sweep", **kw):
+def sweep_St(St_grid, xtol=1e-4, **kw):
     """Rows for every grid St plus every bisection point down to ``xtol`` at each change of the
     label ``phase`` (so curves jump exactly there).  Sorted by St; also returns the boundaries."""
     grid = _many(np.asarray(St_grid, float), kw, progress=len(St_grid) >= 1000)
@@ -93,31 +93,50 @@ def sweep_St(St_grid, xtol=1e-4, label="sweep", **kw):
     return df.reset_index(drop=True), bounds
 
 
-def outcome_map(St_grid, y_name, y_grid, xtol=1e-3, label="map", **kw):
-    """Outcome segments along each line y = const: columns y, St_lo, St_hi, outcome.
+def outcome_map(St_grid, y_name, y_grid, xtol=1e-3, y_levels=0, **kw):
+    """Outcome segments along lines y = const: columns y, St_lo, St_hi, outcome; and the
+    boundaries (y, St, below, above).
 
-    The coarse grid of all lines is one batch; then the brackets of every line are bisected
-    together to ``xtol`` in St.
+    The lines of ``y_grid`` are one batch; then the brackets of every line are bisected together
+    to ``xtol`` in St.  Between two neighbouring lines whose sequences of outcomes differ (a region
+    begins or ends between them, so its edge runs along y there) a line is added halfway, up to
+    ``y_levels`` times: the edge is located to 2**-y_levels of the line spacing in y, at a cost that
+    grows with the number of such places, not with the area.  The result depends only on the two
+    lines of each interval, so a map computed in blocks of intervals is the same map.
     """
-    St_grid, y_grid = np.asarray(St_grid, float), np.asarray(y_grid, float)
-    S, Y = np.meshgrid(St_grid, y_grid)
+    y_grid = np.asarray(y_grid, float)
+    lines = _map_lines(np.asarray(St_grid, float), y_name, y_grid, xtol, kw)
+    order = sorted(lines)
+    todo = [(a, b) for a, b in zip(order, order[1:]) if lines[a][0] != lines[b][0]]
+    for _ in range(y_levels):
+        if not todo:
+            break
+        mids = np.array([0.5 * (a + b) for a, b in todo])
+        lines.update(_map_lines(np.asarray(St_grid, float), y_name, mids, xtol, kw))
+        todo = [iv for (a, b), m in zip(todo, mids) for iv in ((a, m), (m, b))
+                if lines[iv[0]][0] != lines[iv[1]][0]]
+    segs, bounds = [], []
+    for y in sorted(lines):
+        labels, cuts = lines[y]
+        for o, a, b in zip(labels, [St_grid[0]] + cuts, cuts + [St_grid[-1]]):
+            segs.append({y_name: float(y), "St_lo": float(a), "St_hi": float(b), "outcome": o})
+        for below, above, e in zip(labels, labels[1:], cuts):
+            bounds.append({y_name: float(y), "St": float(e), "below": below, "above": above})
+    return (pd.DataFrame(segs, columns=[y_name, "St_lo", "St_hi", "outcome"]),
+            pd.DataFrame(bounds, columns=[y_name, "St", "below", "above"]))
+
+
+def _map_lines(St_grid, y_name, ys, xtol, kw):
+    """{y: (outcomes along the line, bisected St of each change)} for the lines y in ``ys``."""
+    S, Y = np.meshgrid(St_grid, ys)
     grid = _many(S.ravel(), dict(kw, **{y_name: Y.ravel()}), progress=S.size >= 1000)
     out = grid["outcome"].to_numpy().reshape(S.shape)
     li, ci = np.nonzero(out[:, :-1] != out[:, 1:])
     edges = np.array([])
     if li.size:
-        edges, _, _ = bisect(St_grid[ci], St_grid[ci + 1], dict(kw, **{y_name: y_grid[li]}), xtol)
-    segs, bounds = [], []
-    for r, y in enumerate(y_grid):
+        edges, _, _ = bisect(St_grid[ci], St_grid[ci + 1], dict(kw, **{y_name: ys[li]}), xtol)
+    lines = {}
+    for r, y in enumerate(ys):
         sel = li == r
-        cuts = list(edges[sel])
-        cols = list(ci[sel])
-        lo_edges = [St_grid[0]] + cuts
-        hi_edges = cuts + [St_grid[-1]]
-        labels = [out[r, 0]] + [out[r, c + 1] for c in cols]
-        for o, a, b in zip(labels, lo_edges, hi_edges):
-            segs.append({y_name: float(y), "St_lo": float(a), "St_hi": float(b), "outcome": o})
-        for c, e in zip(cols, cuts):
-            bounds.append({y_name: float(y), "St": float(e), "below": out[r, c], "above": out[r, c + 1]})
-    return (pd.DataFrame(segs, columns=[y_name, "St_lo", "St_hi", "outcome"]),
-            pd.DataFrame(bounds, columns=[y_name, "St", "below", "above"]))
+        lines[float(y)] = ([out[r, 0]] + [out[r, c + 1] for c in ci[sel]], [float(e) for e in edges[sel]])
+    return lines

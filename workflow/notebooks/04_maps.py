@@ -22,7 +22,11 @@ for St in (6, 8, 10, 12, 16):
 # The paper calls St = 10 "Newton's cradle"; by its own definition of the prefix it is FS/NC (the
 # 1–2 pair separates before the 2–3 films touch).
 #
-# ## The maps, from the workflow's tables (boundaries bisected to $10^{-4}$ in St)
+# ## The maps, from the workflow's tables
+#
+# Each line's boundaries are bisected to $10^{-4}$ in St; where a region begins or ends between two
+# lines, lines are added halfway (`y_levels` in the config), so the bars crowd where edges run
+# along $\hat d_{23}^0$.
 
 # %%
 fig, ax = plt.subplots(1, 2, figsize=(11, 4), sharey=True)
@@ -31,7 +35,7 @@ colors = {"FA": "k", "NC": "tab:blue", "RNC": "0.6", "FS": "gold", "FS/FA": "sad
 for a, name in zip(ax, ("fig14", "fig15")):
     d = read_table(name)
     for row in d.itertuples(index=False):
-        a.plot([row.St_lo, row.St_hi], [row.d23, row.d23], color=colors[row.outcome], lw=6,
+        a.plot([row.St_lo, row.St_hi], [row.d23, row.d23], color=colors[row.outcome], lw=3,
                solid_capstyle="butt")
     a.set(xlabel="St", title=name)
     for o, c in colors.items():

@@ -73,6 +73,7 @@ properties:
         t_max: {type: number, exclusiveMinimum: 0}
         xtol: {type: number, exclusiveMinimum: 0, maximum: 0.01}
         chunks: {type: integer, minimum: 1}
+        y_levels: {type: integer, minimum: 0, maximum: 12}
         St: {$ref: "#/definitions/range"}
         St_over_St_s: {$ref: "#/definitions/range"}
         y:
