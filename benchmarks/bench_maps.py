@@ -61,3 +61,6 @@ print(f"largest |e12| error: (a) {e_err([r.e12 for r in base], [r.e12 for r in r
       f"(b) {e_err(df['e12'].to_numpy()[sub], [r.e12 for r in ref]):.2e}")
 print(f"largest |e23| error: (a) {e_err([r.e23 for r in base], [r.e23 for r in ref]):.2e}, "
       f"(b) {e_err(df['e23'].to_numpy()[sub], [r.e23 for r in ref]):.2e}")
+print(f"outcome differs between (a) and (b): {np.mean(out_a != out_b):.3%}; largest |e12|, |e23| difference "
+      f"(a) vs (b): {e_err(df['e12'].to_numpy()[sub], [r.e12 for r in base]):.2e}, "
+      f"{e_err(df['e23'].to_numpy()[sub], [r.e23 for r in base]):.2e}")
