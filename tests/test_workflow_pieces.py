@@ -79,7 +79,7 @@ def test_chunked_map_equals_unchunked_byte_for_byte(tmp_path):
     write_figure("fig14", cfg, CONFIG["solver"], *map(str, whole))
     parts = [tmp_path / f"p{k}.csv" for k in range(3)]
     for k, p in enumerate(parts):
-        write_chunk("fig14", cfg, CONFIG["solver"], k, 3, str(p))
+        write_chunk(cfg, CONFIG["solver"], k, 3, str(p))
     gathered = [tmp_path / f"g.{x}" for x in ("csv", "json", "pdf")]
     write_figure("fig14", cfg, CONFIG["solver"], *map(str, gathered), parts=list(map(str, parts)))
     assert whole[0].read_bytes() == gathered[0].read_bytes()

@@ -45,7 +45,6 @@ class Settings:
 class Stats:
     nfev: int = 0
     steps: int = 0
-    rejected: int = 0
 
 
 @dataclass

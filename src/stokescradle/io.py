@@ -57,7 +57,7 @@ def read_table(name, start="."):
         here = parent
 
 
-def write_chunk(fig, cfg, solver, k, n, csv_path):
+def write_chunk(cfg, solver, k, n, csv_path):
     """One chunk (the k-th of n blocks of grid intervals) of a map figure's table."""
     write_csv(table(cfg, solver, part=(k, n)), csv_path)
 

@@ -33,6 +33,8 @@ import math
 import numpy as np
 from numba import njit
 
+from .lubrication import f_scalar, phi_scalar
+
 ST, E_DRY, HF23, H_MIN, INV_PG, C_E = range(6)
 RTOL, ATOL, V_REST, V_ZERO, T_MAX, MAX_EVENTS, MAX_STEPS, T_OUT, MAX_STEP, FIRST_STEP = range(10)
 # end of a run: certified, or the limit that stopped it first
@@ -73,21 +75,8 @@ inline = njit(cache=True, inline="always")
 
 
 # -- physics ----------------------------------------------------------------------------------
-@inline
-def f(h, hf):
-    """Force factor of Eq. (2.2): (1 - h/hf)**2 / h inside the film, 0 outside."""
-    if h >= hf:
-        return 0.0
-    x = 1.0 - h / hf
-    return x * x / h
-
-
-@inline
-def phi(h, hf):
-    """Phi(h) = integral of f from hf to h (see :mod:`stokescradle.lubrication`)."""
-    if h >= hf:
-        return 0.0
-    return math.log(h / hf) - 2.0 * (h - hf) / hf + (h * h - hf * hf) / (2.0 * hf * hf)
+f = inline(f_scalar)          # Eq. (2.2), :func:`stokescradle.lubrication.f_scalar`
+phi = inline(phi_scalar)      # its integral Phi, :func:`stokescradle.lubrication.phi_scalar`
 
 
 @inline
