@@ -1,66 +1,158 @@
-"""Benchmark: the figure 14 scene (e_dry 0.9, h_min 0.05, equal films, St 3-10 by d23 0-4).
+"""Benchmark: the figure 14 grid (e_dry 0.9, h_min 0.05, equal films; St 3-10 by d23 0-4, 60 x 40).
 
-(a) per point, scipy's solve_ivp stepper RK45 (rtol 1e-8, atol 1e-10) driving the same event
-location and outcome logic (``simulate(method="RK45")``), on every ``--stride``-th point;
-(b) the compiled machine over the whole grid (``simulate_many``, validation and DataFrame
-included) at the tolerance that matches (a)'s accuracy.  Both in one process, interleaved over
-``--rounds`` rounds (this machine's speed drifts by tens of per cent from minute to minute);
-prints the fastest round's seconds per trajectory of each (timeit's convention) and the ratio of
-the medians too, right-hand-side evaluations per trajectory, the ratio,
-the fraction of (a)'s points whose outcome differs from a 1e-12 reference, and the largest e
-differences.  Usage: python benchmarks/bench_maps.py [--nx 60 --ny 40 --stride 10 --rounds 5]
+Side by side in one process, interleaved over ``--rounds`` rounds (this machine's speed drifts by
+tens of per cent from minute to minute; the fastest round of each is reported, and the ratio of
+the medians too):
+
+(a) the baseline a user would write: per point, ``scipy.integrate.solve_ivp(method="RK45",
+    rtol=1e-8, atol=1e-10)`` on the 4-D system (2.4), (4.1) with terminal contact events and
+    (4.3) applied by hand, run in spans (50 time units, doubling) until the state has settled
+    (each pair receding outside its film, or at rest in it, |v| < 1e-9), or after 200 contacts
+    (a chatter, which never ends without a resting-contact rule: the state then is read as it
+    is); on every ``--stride``-th point;
+(b) the ece98a9 machine (this repository before the reduced system and the exact 1-D phases),
+    loaded from the git history, at the tolerance that gives it the target accuracy;
+(c) this package's ``simulate_many`` (validation and DataFrame included) at ``--rtol``, and (c')
+    its compiled loop alone (``stokescradle.machine.run_many``, as (b) is).
+
+Accuracy: the largest |e23| error and the share of outcomes that differ from a reference, the
+package at rtol 1e-12, atol 1e-14, on the baseline's points.  Also printed: integrator steps and
+right-hand-side evaluations per trajectory, and the share of each phase model.
+Usage: python benchmarks/bench_maps.py [--nx 60 --ny 40 --stride 10 --rounds 5 --rtol 1e-6]
 """
 import argparse
+import importlib
+import subprocess
+import sys
+import tempfile
 import time
+from collections import Counter
+from pathlib import Path
 
 import numpy as np
+from scipy.integrate import solve_ivp
 
-from stokescradle import Collision, simulate, simulate_many
-from stokescradle.batch import run_many
-from stokescradle.integrate import Settings
+from stokescradle import machine, simulate, simulate_many
+from stokescradle.outcome import machine_numerics
+from stokescradle.params import Settings
 
 ap = argparse.ArgumentParser()
 ap.add_argument("--nx", type=int, default=60)
 ap.add_argument("--ny", type=int, default=40)
 ap.add_argument("--stride", type=int, default=10)
 ap.add_argument("--rounds", type=int, default=5)
-ap.add_argument("--rtol", type=float, default=1e-8, help="compiled machine's tolerance (atol = rtol / 100)")
+ap.add_argument("--rtol", type=float, default=1e-6, help="this package's rtol (atol = rtol / 100)")
+ap.add_argument("--old-rtol", type=float, default=1e-10, help="ece98a9's rtol (atol = rtol / 100)")
 a = ap.parse_args()
+H_MIN, E_DRY = 0.05, 0.9
 
-S, D = np.meshgrid(np.linspace(3, 10, a.nx), np.linspace(0, 4, a.ny))
-S, D = S.ravel(), D.ravel()
-scene = dict(h_min=0.05, e_dry=0.9, hf23=1.0)
+
+def baseline(St, d23, rtol=1e-8, atol=1e-10, span=50.0, t_end=1e6, max_contacts=200):
+    """(outcome, e12, e23, nfev): the plain solve_ivp collision described above."""
+    f = lambda h: (1 - h) ** 2 / h if h < 1 else 0.0
+
+    def rhs(t, y):
+        p, q = y[2] * f(y[0]), y[3] * f(y[1])
+        return [-y[2], -y[3], (-p + q / 2) / St, (-q + p / 2) / St]
+    events = [lambda t, y: y[0] - H_MIN, lambda t, y: y[1] - H_MIN]
+    for ev in events:
+        ev.terminal, ev.direction = True, -1
+    y, t, nfev, contacts = np.array([1.0, 1.0 + d23, 1.0, 0.0]), 0.0, 0, 0
+    while t < t_end and contacts < max_contacts:
+        s = solve_ivp(rhs, (t, t + span), y, method="RK45", rtol=rtol, atol=atol, events=events)
+        nfev += s.nfev
+        hit = [i for i in range(2) if len(s.t_events[i])]
+        if hit:
+            p = min(hit, key=lambda i: s.t_events[i][0])
+            t, y = s.t_events[p][0], s.y_events[p][0].copy()
+            y[3 - p] += (1 + E_DRY) / 2 * y[2 + p]
+            y[2 + p] *= -E_DRY
+            contacts += 1
+            continue
+        t, y, span = s.t[-1], s.y[:, -1], 2 * span
+        out = y[:2] >= 1.0
+        receding = [out[p] and y[2 + p] <= 0 for p in range(2)]
+        at_rest = [not out[p] and abs(y[2 + p]) < 1e-9 for p in range(2)]
+        if all(r or z for r, z in zip(receding, at_rest)):
+            break
+    out = y[:2] >= 1.0
+    labels = {(False, False): "FA", (False, True): "NC", (True, False): "RNC", (True, True): "FS"}
+    return labels[tuple(out)], abs(y[2]) * out[0], abs(y[3]) * out[1], nfev
+
+
+def old_machine():
+    """ece98a9's compiled machine from the git history, as a module of its own."""
+    root = Path(tempfile.mkdtemp()) / "ece98a9"
+    root.mkdir()
+    for name in ("machine.py", "lubrication.py"):
+        src = subprocess.run(["git", "show", f"ece98a9:src/stokescradle/{name}"], check=True,
+                             capture_output=True, text=True).stdout
+        (root / name).write_text(src)
+    (root / "__init__.py").write_text("")
+    sys.path.insert(0, str(root.parent))
+    return importlib.import_module("ece98a9.machine")
+
+
+def run_old(M, S, D, rtol):
+    n = S.size
+    Ps = np.column_stack([S, np.full(n, E_DRY), np.ones(n), np.full(n, H_MIN), np.zeros(n), np.zeros(n)])
+    settings = (rtol, rtol / 100, 1e-4, 10 * (rtol + rtol / 100), 1e6, 1e4, 2e5, np.nan, np.inf, np.nan)
+    out_i, out_f = np.zeros((n, 5), np.int64), np.zeros((n, 5))
+    M.run_batch(Ps, D + 1.0, np.zeros(n, bool), settings, out_i, out_f)
+    labels = np.array(["FA", "NC", "RNC", "FS"])[out_i[:, 1] * 2 + out_i[:, 2]]
+    labels = np.where(out_i[:, 0] == 0, labels, "undetermined")
+    return labels, np.where(out_i[:, 2] == 1, np.abs(out_f[:, 1]), 0.0), out_f[:, 4]
+
+
+def run_kernel(S, D, rtol):
+    n = S.size
+    Ps = np.column_stack([S, np.full(n, E_DRY), np.ones(n), np.full(n, H_MIN), np.zeros(n), np.zeros(n)])
+    out_i = np.zeros((n, len(machine.INT_COLUMNS)), np.int64)
+    out_f = np.zeros((n, len(machine.FLOAT_COLUMNS)))
+    logs = np.empty((0, 3)), np.empty((0, 5)), np.empty((0, 3))
+    machine.run_many(Ps, D + 1.0, np.zeros(n, bool), machine_numerics(Settings(rtol=rtol, atol=rtol / 100)),
+                     machine.Rec(False, np.nan), *logs, out_i, out_f)
+
+
+S, D = (x.ravel() for x in np.meshgrid(np.linspace(3, 10, a.nx), np.linspace(0, 4, a.ny)))
 sub = np.arange(0, S.size, a.stride)
-simulate_many(St=S[:2], d23=D[:2], **scene)                 # load the compiled code first
-
-ta, tb = [], []
+kw = dict(h_min=H_MIN, e_dry=E_DRY, hf23=1.0)
+print(f"grid {a.ny} x {a.nx} = {S.size} points; baseline on {sub.size} of them; {a.rounds} rounds", flush=True)
+M_old = old_machine()
+t0 = time.perf_counter()
+run_old(M_old, S[:2], D[:2], a.old_rtol)
+print(f"ece98a9 machine compiled in {time.perf_counter() - t0:.0f} s", flush=True)
+simulate_many(St=S[:2], d23=D[:2], **kw)
+ta, tb, tc, td = [], [], [], []
 for _ in range(a.rounds):
     t0 = time.perf_counter()
-    base = [simulate(St=S[j], d23=D[j], method="RK45", rtol=1e-8, atol=1e-10, record=False, **scene) for j in sub]
+    base = [baseline(S[j], D[j]) for j in sub]
     ta.append((time.perf_counter() - t0) / sub.size)
     t0 = time.perf_counter()
-    df = simulate_many(St=S, d23=D, rtol=a.rtol, atol=a.rtol / 100, **scene)
+    old = run_old(M_old, S, D, a.old_rtol)
     tb.append((time.perf_counter() - t0) / S.size)
-ratio_median = float(np.median(ta) / np.median(tb))
-ta, tb = min(ta), min(tb)
-nfev_a = np.mean([r.nfev for r in base])
-nfev_b = np.mean(run_many([Collision(St=S[j], d23=D[j], **scene) for j in range(S.size)],
-                          Settings(rtol=a.rtol, atol=a.rtol / 100))["nfev"])
-
-ref = [simulate(St=S[j], d23=D[j], rtol=1e-12, atol=1e-14, record=False, **scene) for j in sub]
-out_ref = np.array([r.outcome for r in ref])
-out_a = np.array([r.outcome for r in base])
-out_b = df["outcome"].to_numpy()[sub]
-e_err = lambda e, r: np.nanmax(np.abs(np.array(e) - np.array(r)))
-print(f"grid {a.ny} x {a.nx} = {S.size} points; baseline on {sub.size} of them; fastest of {a.rounds} rounds")
-print(f"(a) solve_ivp RK45 1e-8/1e-10: {ta * 1e3:.2f} ms per trajectory, {nfev_a:.0f} RHS evaluations")
-print(f"(b) compiled DOP54 {a.rtol:g}/{a.rtol / 100:g}: {tb * 1e3:.4f} ms per trajectory, {nfev_b:.0f} RHS evaluations")
-print(f"ratio (a)/(b) = {ta / tb:.0f} (ratio of the medians {ratio_median:.0f})")
-print(f"outcome differs from the 1e-12 reference: (a) {np.mean(out_a != out_ref):.3%}, (b) {np.mean(out_b != out_ref):.3%}")
-print(f"largest |e12| error: (a) {e_err([r.e12 for r in base], [r.e12 for r in ref]):.2e}, "
-      f"(b) {e_err(df['e12'].to_numpy()[sub], [r.e12 for r in ref]):.2e}")
-print(f"largest |e23| error: (a) {e_err([r.e23 for r in base], [r.e23 for r in ref]):.2e}, "
-      f"(b) {e_err(df['e23'].to_numpy()[sub], [r.e23 for r in ref]):.2e}")
-print(f"outcome differs between (a) and (b): {np.mean(out_a != out_b):.3%}; largest |e12|, |e23| difference "
-      f"(a) vs (b): {e_err(df['e12'].to_numpy()[sub], [r.e12 for r in base]):.2e}, "
-      f"{e_err(df['e23'].to_numpy()[sub], [r.e23 for r in base]):.2e}")
+    t0 = time.perf_counter()
+    new = simulate_many(St=S, d23=D, rtol=a.rtol, atol=a.rtol / 100, **kw)
+    tc.append((time.perf_counter() - t0) / S.size)
+    t0 = time.perf_counter()
+    run_kernel(S, D, a.rtol)
+    td.append((time.perf_counter() - t0) / S.size)
+ref = simulate_many(St=S[sub], d23=D[sub], rtol=1e-12, atol=1e-14, **kw)
+out_ref, e23_ref = ref["outcome"].str.removeprefix("FS/").to_numpy(), ref["e23"].to_numpy()
+stats = [simulate(St=S[j], d23=D[j], rtol=a.rtol, atol=a.rtol / 100, record=False, **kw) for j in sub]
+rows = [("(a) solve_ivp RK45 1e-8/1e-10, 4-D", ta, np.array([b[0] for b in base]), np.array([b[2] for b in base]),
+         np.mean([b[3] for b in base])),
+        (f"(b) ece98a9 machine {a.old_rtol:g}", tb, old[0][sub], old[1][sub], np.mean(old[2])),
+        (f"(c) this package {a.rtol:g}", tc, new["outcome"].str.removeprefix("FS/").to_numpy()[sub],
+         new["e23"].to_numpy()[sub], np.mean([r.nfev for r in stats]))]
+for name, times, out, e23, nfev in rows:
+    print(f"{name}: {min(times) * 1e6:9.1f} us per trajectory (median {np.median(times) * 1e6:.1f}); "
+          f"outcome differs {np.mean(out != out_ref):.2%}; largest e23 error {np.max(np.abs(e23 - e23_ref)):.2e}; "
+          f"RHS evaluations {nfev:.0f}")
+print(f"(c') its compiled loop alone: {min(td) * 1e6:.1f} us per trajectory (median {np.median(td) * 1e6:.1f})")
+for name, times, ours in (("(a)/(c)", ta, tc), ("(b)/(c)", tb, tc), ("(b)/(c')", tb, td)):
+    print(f"ratio {name} = {min(times) / min(ours):.1f} (medians {np.median(times) / np.median(ours):.1f})")
+share = Counter(m for r in stats for _, _, m in r.phases)
+total = sum(share.values())
+print(f"(c) per trajectory: {np.mean([r.steps for r in stats]):.1f} integrator steps; phases by model: "
+      + ", ".join(f"{m} {n / total:.0%}" for m, n in share.most_common()))

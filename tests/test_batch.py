@@ -46,7 +46,7 @@ def test_simulate_many_broadcasts_and_validates():
     df = simulate_many(St=[4.0, 8.0], h_min=0.05, hf23=2.0)
     assert list(df.columns[:9]) == ["St", "h_min", "Pg", "c_e", "e_dry", "hf23", "d23", "h23_0", "doublet"]
     assert list(df["outcome"]) == ["FA", "FS"]
-    with pytest.raises(ValueError, match="^St"):
+    with pytest.raises(ValueError, match="^point 1: St"):
         simulate_many(St=[4.0, -1.0], h_min=0.05)
 
 
@@ -70,7 +70,9 @@ TRANSITIONS = {   # the paper check's converged values (figures/paper_check.csv;
     "fig06.St_FA_RNC": (dict(h_min=0.05, e_dry=1.0, hf23=2.0), "outcome", 4.78344822, [(4.0, 5.5), (4.7, 4.9)]),
     "fig06.St_RNC_FS": (dict(h_min=0.05, e_dry=1.0, hf23=2.0), "outcome", 6.07161808, [(5.5, 7.0), (6.0, 6.2)]),
     "fig14.St_FA_NC": (dict(h_min=0.05, e_dry=0.9, hf23=1.0, d23=3.0), "ultimate", 5.1896553, [(4.5, 6.5), (5.0, 5.3)]),
-    "fig15.St_FA_RNC": (dict(h_min=0.05, e_dry=0.9, hf23=2.0, d23=3.0), "ultimate", 5.34618473, [(4.5, 6.0), (5.3, 5.4)]),
+    # 5.3462 is the window edge (5.19), 5.34620527: just below it the 2-3 pair drifts back after
+    # 1e6 to 4e6 time units, which the exact 1-D phases resolve (a t_max of 1e6 gave 5.34618473)
+    "fig15.St_FA_RNC": (dict(h_min=0.05, e_dry=0.9, hf23=2.0, d23=3.0), "ultimate", 5.3462055, [(4.5, 6.0), (5.3, 5.4)]),
     "fig15.St_RNC_FS": (dict(h_min=0.05, e_dry=0.9, hf23=2.0, d23=3.0), "ultimate", 6.56907749, [(6.0, 7.5), (6.5, 6.6)]),
     "fig17.St_FA_RNC": (dict(preset="fig17-chrome", h23_0_um=10.0), "outcome", 1.78375149, [(1.0, 2.5), (1.7, 1.9)]),
     "fig17.St_RNC_FS": (dict(preset="fig17-chrome", h23_0_um=10.0), "outcome", 3.7036171, [(3.0, 5.0), (3.6, 3.8)]),

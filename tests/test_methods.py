@@ -4,8 +4,6 @@ import pytest
 
 from stokescradle import Collision, simulate
 from stokescradle import pairwise as pw
-from stokescradle.integrate import Settings
-from stokescradle.outcome import run
 from stokescradle.rk2 import simulate_rk2
 
 GRID = [dict(St=St, h_min=hm, e_dry=e, hf23=hf, d23=d)
@@ -65,16 +63,3 @@ def test_fixed_step_methods_converge_at_their_order(scheme, order):
     ratio = _smooth_phase_error_ratio(lambda dt: simulate_rk2(c, dt=dt, T=0.5, scheme=scheme).state,
                                       (0.05, 0.025, 0.0125))
     assert np.log2(ratio) == pytest.approx(order, abs=0.1)      # measured 1.97 and 4.00
-
-
-def test_dop54_has_design_order_five_on_a_smooth_phase():
-    """The compiled machine with its error control off (fixed steps dt) on t <= 0.5, where no
-    event occurs (1-2 closing in its film, 2-3 outside)."""
-    c = Collision(St=6.0, h_min=0.05, e_dry=1.0, d23=4.0)
-
-    def state(dt):
-        r = run(c, Settings(rtol=1e30, atol=1e30, max_step=dt, first_step=dt), t_max=0.5)
-        assert r.reason == "t_max" and len(r.events) == 1 and r.t[-1] == pytest.approx(0.5, abs=1e-14)
-        return r.h12[-1], r.h23[-1], r.v12[-1], r.v23[-1]
-    ratio = _smooth_phase_error_ratio(state, (0.025, 0.0125, 0.00625))
-    assert np.log2(ratio) == pytest.approx(5, abs=0.2)       # measured 4.93

@@ -151,3 +151,12 @@ def test_three_body_events_match_an_independent_solver():
     from stokescradle.lubrication import phi_scalar
     K1, K2 = St * y[2] - phi_scalar(y[0], 1.0), St * y[3] + phi_scalar(y[0], 1.0) / 2
     assert r.e23 == pytest.approx(-(K2 + K1 / 2) / St, rel=1e-9)
+
+
+def test_recorded_trajectory_reaches_t_out_without_gaps():
+    """Figure 13 at St = 16: after the 2-3 pair leaves (t 11.6) sphere 1 catches up only after
+    t = 20; the free flight in between is sampled, so the plot reaches t_out."""
+    r = simulate(St=16.0, h_min=0.05, e_dry=0.5, d23=3.0, t_out=20.0)
+    keep = r.t <= 20.0
+    assert r.t[keep].max() > 19.9 and np.diff(r.t[keep]).max() <= 0.05
+    assert np.all(np.diff(r.t) >= 0)

@@ -1,9 +1,21 @@
-"""stokescradle: rectilinear collisions of three wetted spheres (Davis 2019, J. Fluid Mech.)."""
-from .batch import simulate_many
-from .outcome import Result, simulate
-from .params import PRESETS, Collision, Physical
-from .sweep import critical_St
+"""stokescradle: rectilinear collisions of three wetted spheres (Davis 2019, J. Fluid Mech.).
 
-__version__ = "0.1.0"
-__all__ = ["simulate", "simulate_many", "critical_St", "Result", "Collision", "Physical", "PRESETS",
-           "__version__"]
+The public names are imported on first use (PEP 562), so that importing one module of the package
+(``stokescradle.pairwise``, say) loads that module and what it imports, not the solver.
+"""
+import importlib
+
+__version__ = "0.2.0"
+_WHERE = {"simulate": "outcome", "Result": "outcome", "simulate_many": "batch", "critical_St": "sweep",
+          "Collision": "params", "Physical": "params", "Settings": "params", "PRESETS": "params"}
+__all__ = sorted(_WHERE) + ["__version__"]
+
+
+def __getattr__(name):
+    if name in _WHERE:
+        return getattr(importlib.import_module(f".{_WHERE[name]}", __name__), name)
+    raise AttributeError(f"module 'stokescradle' has no attribute {name!r}")
+
+
+def __dir__():
+    return __all__

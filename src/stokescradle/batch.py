@@ -1,94 +1,105 @@
 """Many collisions at once: :func:`simulate_many`, the compiled machine over arrays of parameters.
 
-Every point is validated through :class:`stokescradle.params.Collision` (the same rules and
-messages as :func:`stokescradle.simulate`), then all points run through
-:func:`stokescradle.machine.run_batch`, one compiled loop; only summaries are kept (no event
-history or gap arrays: use :func:`stokescradle.simulate` for one trajectory's detail).  A point's
-result depends on that point alone, so results do not depend on how points are grouped into
-batches or chunks.
+Every point is validated by :func:`stokescradle.params.check_collisions`, the rules of
+:class:`stokescradle.params.Collision` (and of :func:`stokescradle.simulate`) applied to whole
+arrays at once, then all points run through :func:`stokescradle.machine.run_many`, the compiled
+loop that :func:`stokescradle.simulate` calls for one point; only summaries are kept.  A point's result
+depends on that point alone, so results do not depend on how points are grouped into batches or
+chunks.
 """
 from __future__ import annotations
 
+import math
 import sys
 
 import numpy as np
 import pandas as pd
 
 from . import machine
-from .integrate import Settings
-from .params import Collision
+from .kinematics import ST_CERTIFIED, STATUS
+from .outcome import compile_machine, machine_numerics
+from .params import Settings, check_collisions
+from .validate import count, flag
 
-_INPUTS = ("St", "h_min", "Pg", "c_e", "e_dry", "hf23", "d23", "h23_0", "doublet")
-_LABELS = np.array(["FA", "NC", "RNC", "FS"])
-
-
-def machine_params(c: Collision) -> tuple:
-    """The parameter tuple P of :mod:`stokescradle.machine` for a validated collision."""
-    return (float(c.St), float(c.e_dry), float(c.hf23), float(c.h_min or 0.0),
-            0.0 if c.Pg is None else 1.0 / c.Pg, float(c.c_e or 0.0))
+INPUTS = ("St", "h_min", "Pg", "c_e", "e_dry", "hf23", "d23", "h23_0", "doublet")
+OUTPUTS = ("outcome", "e12", "e23", "e12_s", "n_contacts", "t_end", "zero", "reason")
+_EMPTY = (np.empty((0, 3)), np.empty((0, 5)), np.empty((0, 3)))
 
 
-def machine_settings(settings: Settings, t_max=1e6, max_events=10_000, v_rest=1e-4, t_out=None) -> tuple:
-    """The settings tuple S of :mod:`stokescradle.machine`; v_zero = 10 (atol + rtol) is the speed
-    below which the certificate counts a speed as zero (:mod:`stokescradle.outcome`)."""
-    return (float(settings.rtol), float(settings.atol), float(v_rest),
-            10.0 * (settings.atol + settings.rtol), float(t_max), float(max_events),
-            float(settings.max_steps), np.nan if t_out is None else float(t_out), float(settings.max_step),
-            np.nan if settings.first_step is None else float(settings.first_step))
-
-
-def run_many(cs: list[Collision], settings: Settings = None, t_max=1e6, max_events=10_000, v_rest=1e-4):
-    """Simulate the collisions ``cs``; returns a dict of summary arrays."""
-    settings = settings or Settings()
-    n = len(cs)
-    Ps = np.array([machine_params(c) for c in cs], dtype=float).reshape(n, 6)
-    h23_0 = np.array([c.h23_0 for c in cs], dtype=float)
-    doublet = np.array([c.doublet for c in cs], dtype=bool)
-    out_i, out_f = np.zeros((n, 5), np.int64), np.zeros((n, 5))
+def run_many(cols: dict, h23_0: np.ndarray, s: Settings) -> dict:
+    """The summaries of the validated collisions ``cols`` (arrays, :func:`columns`), as arrays."""
+    compile_machine()
+    n = h23_0.size
+    Ps = np.column_stack([cols["St"], cols["e_dry"], cols["hf23"], np.nan_to_num(cols["h_min"], nan=0.0),
+                          np.where(np.isnan(cols["Pg"]), 0.0, 1.0 / cols["Pg"]),
+                          np.nan_to_num(cols["c_e"], nan=0.0)]).reshape(n, 6)
+    out_i = np.zeros((n, len(machine.INT_COLUMNS)), np.int64)
+    out_f = np.zeros((n, len(machine.FLOAT_COLUMNS)))
     if n:
-        machine.run_batch(Ps, h23_0, doublet, machine_settings(settings, t_max, max_events, v_rest),
-                          out_i, out_f)
-    certified = out_i[:, 0] == machine.CERTIFIED
-    sep12, sep23 = out_i[:, 1].astype(bool), out_i[:, 2].astype(bool)
-    outcome = np.where(certified, _LABELS[sep12 * 2 + sep23], "undetermined").astype(object)
-    pre = certified & out_i[:, 3].astype(bool) & (outcome != "FS")
-    outcome[pre] = "FS/" + outcome[pre]
-    e12 = np.where(certified, np.where(sep12, np.abs(out_f[:, 0]), 0.0), np.nan)
-    e23 = np.where(certified, np.where(sep23, np.abs(out_f[:, 1]), 0.0), np.nan)
-    return dict(outcome=outcome, e12=e12, e23=e23, e12_s=out_f[:, 2], n_contacts=out_i[:, 4],
-                t_end=out_f[:, 3], nfev=out_f[:, 4].astype(np.int64),
-                reason=np.array(machine.STATUS, dtype=object)[out_i[:, 0]])
+        machine.run_many(np.ascontiguousarray(Ps), np.ascontiguousarray(h23_0, float),
+                         np.ascontiguousarray(cols["doublet"], bool), machine_numerics(s),
+                         machine.Rec(False, math.nan), *_EMPTY, out_i, out_f)
+    I, F = dict(zip(machine.INT_COLUMNS, out_i.T)), dict(zip(machine.FLOAT_COLUMNS, out_f.T))
+    certified = I["status"] == ST_CERTIFIED
+    base = np.array(["FA", "NC", "RNC", "FS"], dtype=object)[I["sep12"] * 2 + I["sep23"]]
+    prefix = (I["full_sep"] == 1) & (base != "FS")
+    outcome = np.where(certified, np.where(prefix, "FS/" + base, base), "undetermined").astype(object)
+    return dict(outcome=outcome, e12=np.where(certified, np.abs(F["v12"]), np.nan),
+                e23=np.where(certified, np.abs(F["v23"]), np.nan), e12_s=F["e12_s"],
+                n_contacts=I["n_contacts"], t_end=F["t_end"],
+                zero=np.array(machine.ZERO_RULES, dtype=object)[I["zero"]],
+                reason=np.array(STATUS, dtype=object)[I["status"]], nfev=F["nfev"].astype(np.int64),
+                steps=I["steps"])
 
 
 def simulate_many(St, h_min=None, e_dry=1.0, hf23=1.0, d23=0.0, h23_0=None, doublet=False, *,
-                  Pg=None, c_e=None, rebound="single", rtol=1e-10, atol=1e-12, t_max=1e6,
-                  max_events=10_000, v_rest=1e-4, chunk=4096, progress=False) -> pd.DataFrame:
+                  Pg=None, c_e=None, rebound="single", rtol=1e-10, atol=1e-12, t_max=math.inf,
+                  max_events=10_000, max_steps=200_000, v_rest=1e-4, pairs="exact", chunk=4096,
+                  progress=False) -> pd.DataFrame:
     """:func:`stokescradle.simulate` for arrays: each keyword a scalar or 1-D array (broadcast).
 
-    Returns one row per trajectory, in input order: the inputs, then ``outcome, e12, e23, e12_s,
-    n_contacts, t_end``.  ``Pg`` may be given as ``Pg_ref / St`` by the caller.  With
-    ``progress``, a line on stderr after each ``chunk`` of points.
+    Every point is validated by the rules of :class:`stokescradle.params.Collision` (the error
+    names the first bad point); nan in ``h_min``, ``Pg``, ``c_e`` or ``h23_0`` means "not given"
+    at that point.  Returns one row per trajectory, in input order: the inputs, then ``outcome,
+    e12, e23, e12_s, n_contacts, t_end, zero, reason``.  With ``progress``, a line on stderr after
+    each ``chunk`` of points (at most about ten lines).
     """
-    arrays = np.broadcast_arrays(*[np.asarray(np.nan if v is None else v, dtype=float if k != "doublet" else bool)
-                                   for k, v in zip(_INPUTS, (St, h_min, Pg, c_e, e_dry, hf23, d23, h23_0, doublet))])
-    cols = {k: np.atleast_1d(a).ravel() for k, a in zip(_INPUTS, arrays)}
-    n = cols["St"].size
-    py = {k: [None if x != x else x for x in cols[k].tolist()] for k in _INPUTS}   # nan: not given
-    cs = [Collision(St=St_, h_min=hm, Pg=Pg_, c_e=ce, e_dry=e, hf23=hf, d23=d, h23_0=h0, doublet=db,
-                    rebound=rebound)
-          for St_, hm, Pg_, ce, e, hf, d, h0, db in zip(*(py[k] for k in _INPUTS))]
-    settings = Settings(rtol=rtol, atol=atol)
+    s = Settings(rtol=rtol, atol=atol, pairs=pairs, t_max=t_max, max_events=max_events,
+                 max_steps=max_steps, v_rest=v_rest)
+    cols = columns(dict(zip(INPUTS, (St, h_min, Pg, c_e, e_dry, hf23, d23, h23_0, doublet))))
+    gap = check_collisions(**{k: cols[k] for k in INPUTS}, rebound=rebound)
+    n = gap.size
+    chunk = count("chunk", chunk)
+    if flag("progress", progress):
+        chunk = max(256, min(chunk, -(-n // 10)))
     parts = []
-    if progress:
-        chunk = max(256, min(chunk, -(-n // 10)))      # about ten progress lines
     for a in range(0, n, chunk):
-        parts.append(run_many(cs[a:a + chunk], settings, t_max, max_events, v_rest))
+        parts.append(run_many({k: v[a:a + chunk] for k, v in cols.items()}, gap[a:a + chunk], s))
         if progress:
             print(f"simulate_many: {min(a + chunk, n)}/{n} trajectories done", file=sys.stderr, flush=True)
-    out = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]} if parts else \
-        {k: np.array([]) for k in ("outcome", "e12", "e23", "e12_s", "n_contacts", "t_end")}
-    df = pd.DataFrame({k: cols[k] for k in _INPUTS})
-    df["h23_0"] = [c.h23_0 for c in cs]
-    for k in ("outcome", "e12", "e23", "e12_s", "n_contacts", "t_end"):
-        df[k] = out[k]
+    df = pd.DataFrame({k: cols[k] for k in INPUTS})
+    df["h23_0"] = gap
+    for k in OUTPUTS:
+        df[k] = np.concatenate([p[k] for p in parts]) if parts else np.array([], dtype=object)
     return df
+
+
+def columns(kw: dict) -> dict:
+    """The keywords as 1-D arrays of one length (scalars broadcast), floats with nan for "not
+    given", ``doublet`` booleans; a wrong type or shape is refused naming the keyword."""
+    arrays = {}
+    for k, v in kw.items():
+        raw = np.asarray(np.nan if v is None else v)
+        if k == "doublet":
+            if raw.dtype != bool:
+                raise TypeError(f"doublet = {v!r} is not a boolean (True or False), or an array of them")
+        elif raw.dtype == bool or not np.issubdtype(raw.dtype, np.number):
+            raise TypeError(f"{k} = {v!r} is not a number, or an array of numbers")
+        if raw.ndim > 1:
+            raise ValueError(f"{k}: an array of shape {raw.shape} is out of range: {k} must be a scalar or 1-D")
+        arrays[k] = raw.astype(bool if k == "doublet" else float)
+    sizes = {k: a.size for k, a in arrays.items() if a.ndim == 1 and a.size != 1}
+    if len(set(sizes.values())) > 1:
+        raise ValueError("the arrays have different lengths: " + ", ".join(f"{k} {n}" for k, n in sizes.items()))
+    n = next(iter(sizes.values()), 1)
+    return {k: np.broadcast_to(a, (n,)) if a.size == 1 else a for k, a in arrays.items()}

@@ -14,8 +14,7 @@ import sys
 from dataclasses import replace
 
 from .outcome import run
-from .integrate import Settings
-from .params import PRESETS, Collision, Physical
+from .params import PRESETS, Collision, Physical, Settings
 
 _DIMLESS = ("St", "h_min", "Pg", "c_e", "e_dry", "hf23", "d23", "h23_0")
 _SI = ("radius", "mass", "density", "viscosity", "h12_0", "v1_0", "E", "nu", "p_gt", "h_b")
@@ -36,7 +35,7 @@ def _parser():
     s.add_argument("--preset", choices=sorted(PRESETS))
     s.add_argument("--rtol", type=float, default=1e-10)
     s.add_argument("--atol", type=float, default=1e-12)
-    s.add_argument("--t-max", dest="t_max", type=float, default=1e6)
+    s.add_argument("--t-max", dest="t_max", type=float, default=float("inf"))
     s.add_argument("--json", action="store_true", help="print JSON")
     s.add_argument("--arrays", action="store_true", help="include t, h12, h23, v12, v23 in the JSON")
     return ap
@@ -79,7 +78,7 @@ def main(argv=None) -> int:
     a = _parser().parse_args(argv)
     try:
         c = _collision(a)
-        r = run(c, Settings(rtol=a.rtol, atol=a.atol), t_max=a.t_max, record=a.arrays)
+        r = run(c, Settings(rtol=a.rtol, atol=a.atol, t_max=a.t_max), record=a.arrays)
     except ValueError as err:
         print(f"error: {err}", file=sys.stderr)
         return 2

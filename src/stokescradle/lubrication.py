@@ -56,10 +56,12 @@ def f_scalar(h: float, hf: float) -> float:
 
 
 def phi_scalar(h: float, hf: float) -> float:
-    """Scalar fast path of :func:`film_integral`."""
+    """Scalar fast path of :func:`film_integral`: with u = h/hf - 1, Phi = log1p(u) - u + u**2/2,
+    which keeps the cancellation near the film edge (Phi ~ u**3 / 3) to a relative 3 eps / u**2."""
     if h >= hf:
         return 0.0
-    return math.log(h / hf) - 2.0 * (h - hf) / hf + (h * h - hf * hf) / (2.0 * hf * hf)
+    u = h / hf - 1.0
+    return math.log1p(u) - u + 0.5 * u * u
 
 
 def invariants(St, h12, h23, v12, v23, hf23=1.0):

@@ -1,670 +1,323 @@
-"""The event-driven machine, compiled: Dormand-Prince 5(4), exact events, hard contacts, certificate.
+"""The one phase machine: which phase comes next, hard contacts, the bookkeeping, a certain end.
 
-One trajectory is one call of :func:`run_one` (numba, ``nopython``); :func:`run_batch` loops it
-over many.  The model is that of :mod:`stokescradle.outcome` (whose docstring states it): phases
-of (2.4), (4.1) between hard contacts, the chain of (4.3) at a contact, resting contact below
-``v_rest``, the drift fast-forward and the end-of-run certificate.  The same compiled
-:func:`verdict`, :func:`drift` and :func:`chain` serve the driver of scipy's steppers in
-:mod:`stokescradle.outcome`, so the physics exists once.
+Compiled (numba).  A collision is a sequence of phases (:mod:`stokescradle.phases`), each
+modelled with the least that is exact for it: free flight (closed form), one pair in its film
+(the 1-D relation (5.3) and one quadrature), both in their films (the reduced system, integrated
+by Dormand-Prince 5(4)).  Between phases :func:`transition` applies what ended the phase:
 
-Integrator.  The tableau, error norm and step control of scipy.integrate.RK45 (Dormand & Prince
-1980, quartic continuous extension of Shampine 1986).  Every accepted step samples the enabled
-event functions at ``N_SAMPLES`` points of its dense output, brackets the first crossing and
-refines it with Brent's method (scipy's ``brentq``, ported) to ``XTOL`` of the step; an event at
-zero at the start of a phase takes its sign from the direction of the flow, and fires at once if
-that is its crossing direction.  Steps whose right-hand side is not finite (a gap through zero)
-are rejected and shortened.
+* a pair's films touch or part: its ``in`` flag (a pair whose criterion already holds where its
+  films touch, e.g. v/h**2 >= Pg, makes contact at that instant);
+* contact: the hard-sphere collision (4.3), then, in turn, that of any pair left at its contact
+  gap and closing (:func:`chain`; for the glued 2-3 doublet of §6.4 this chain is exactly
+  Eq. 6.5).  Resting contact: a pair pushed shut by its neighbour's film (the neighbour inside
+  its film and closing after the collision) and approaching at most ``v_rest`` is glued at its
+  gap by a perfectly inelastic collision, the limit of its chatter (ERRATA); the other pair then
+  moves against the doublet with (4/3) St, and the glue holds until that pair collides.  If the
+  chain alternates between the two pairs with speeds shrinking geometrically (the inelastic
+  collapse of three bodies, e_dry < 7 - 4 sqrt 3), its limit, both pairs shut and at rest, is
+  taken once the speeds fall below 1e-15 of their start;
+* bookkeeping: the events, e12 at the first separation of the 1-2 pair (``e12_s``) and whether,
+  after the first contact, both pairs were out of their films at once (the ``FS/`` prefix).
 
-Why compiled: the machine is a scalar loop of a few hundred floating-point operations per step,
-with branches that differ from trajectory to trajectory.  Vectorised over trajectories in numpy it
-cost about 5 us per trajectory-step in array overhead; compiled, a step costs about 0.25 us and a
-whole figure-14 trajectory about 45 us at rtol 1e-8 (``benchmarks/bench_maps.py``).  State,
-parameters and settings are passed as tuples, not arrays: a numba array argument costs two atomic
-reference-count operations per call, which in the inner loop tripled the run time.
+The run ends when a phase proves that nothing can happen again (FINAL): no pair closing in free
+flight; the moving pair of a 1-D phase stalling in its film while the other never returns; the
+FA certificate of the coupled phase.  The final speeds follow exactly (from the invariants).
 
-Parameter vector ``P`` (one per trajectory): St, e_dry, hf23, h_min, 1/Pg, c_e (0 = criterion
-off).  Settings vector ``S``: rtol, atol, v_rest, v_zero, t_max, max_events, max_steps, t_out
-(nan = none), max_step, first_step (nan = scipy's automatic choice).
+Exact zeros.  A final relative speed that is zero in exact arithmetic comes out of the arithmetic
+as a few units of round-off (figure 9 at St = 8: with e_dry = 1 and equal films the pairwise
+closed forms (5.13), (5.20) give v2 = v1 exactly after the 2-3 collision, ERRATA).  A pair closing
+at such a speed would return only after ~1e15 time units.  The rule: a decisive speed (one whose
+sign decides whether a pair ever returns) of magnitude at most ``res`` is zero, where
+
+* if every phase so far was closed form or quadrature, res = 1e3 eps M (M the largest
+  |K|/St + |Phi|/St + 1 of the run): speeds are algebraic in the invariants and gaps, which carry
+  only round-off and the quadrature's 1e-14, so the speed is zero to the arithmetic's resolution
+  (certified, ``zero = "closed form"``);
+* if a phase was integrated, res = 100 (rtol + atol) M, and the zero is decided by a convergence
+  test (:func:`run_many`): the collision is run again with rtol and atol 1000 times smaller; if the
+  decisive speed then exceeds its resolution its sign decides, if it shrank at least tenfold (or
+  to the round-off resolution above) it is zero (certified, ``zero = "converged"``), otherwise the
+  run is ``zero_undecided``.
+
+Limits: ``t_max``, ``max_events`` (events recorded), ``max_steps`` (integrator steps) and the
+chain length end a run that has not been certified, with the status that says which.
 """
-from __future__ import annotations
-
 import math
+from collections import namedtuple
 
 import numpy as np
-from numba import njit
 
-from .lubrication import f_scalar, phi_scalar
+from .jit import jit
+from .kinematics import (CONTACT, FINAL, SEALED, SEPARATE, ST_AMBIGUOUS, ST_CERTIFIED, ST_CHAIN,
+                         ST_MAX_EVENTS, ST_ZERO_UNDECIDED, TOUCH, Kin, Lim, Params, contact_gap,
+                         gap, inside, invariants, phi, speed)
+from .phases.coupled import integrated_phase
+from .phases.free import free_phase
+from .phases.pair import pair_phase
+from .phases.record import put_row, put_state
 
-ST, E_DRY, HF23, H_MIN, INV_PG, C_E = range(6)
-RTOL, ATOL, V_REST, V_ZERO, T_MAX, MAX_EVENTS, MAX_STEPS, T_OUT, MAX_STEP, FIRST_STEP = range(10)
-# end of a run: certified, or the limit that stopped it first
-STATUS = ("certified", "t_max", "max_events", "max_steps", "chain")
-CERTIFIED, ST_T_MAX, ST_MAX_EVENTS, ST_MAX_STEPS, ST_CHAIN = range(5)
-# recorded events: (t, pair 0/1, kind)
-TOUCH, SEPARATE, CONTACT = range(3)
-KINDS = ("touch", "separate", "contact")
-
-N_SAMPLES = 8
-XTOL = 1e-14
-ORDER = 5
-_EV, _CB, _TEND, _MAXSTEPS = range(4)
-_NAN4 = (np.nan, np.nan, np.nan, np.nan)
-_ZERO4 = (0.0, 0.0, 0.0, 0.0)
-
-# Dormand-Prince 5(4): rows of A (zero-padded), weights, error weights, dense-output matrix
-_A1 = (1 / 5, 0.0, 0.0, 0.0, 0.0, 0.0)
-_A2 = (3 / 40, 9 / 40, 0.0, 0.0, 0.0, 0.0)
-_A3 = (44 / 45, -56 / 15, 32 / 9, 0.0, 0.0, 0.0)
-_A4 = (19372 / 6561, -25360 / 2187, 64448 / 6561, -212 / 729, 0.0, 0.0)
-_A5 = (9017 / 3168, -355 / 33, 46732 / 5247, 49 / 176, -5103 / 18656, 0.0)
-_B = (35 / 384, 0.0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84)
-_E = (-71 / 57600, 0.0, 71 / 16695, -71 / 1920, 17253 / 339200, -22 / 525, 1 / 40)
-_D = ((1.0, -8048581381 / 2820520608, 8663915743 / 2820520608, -12715105075 / 11282082432),
-      (0.0, 0.0, 0.0, 0.0),
-      (0.0, 131558114200 / 32700410799, -68118460800 / 10900136933, 87487479700 / 32700410799),
-      (0.0, -1754552775 / 470086768, 14199869525 / 1410260304, -10690763975 / 1880347072),
-      (0.0, 127303824393 / 49829197408, -318862633887 / 49829197408, 701980252875 / 199316789632),
-      (0.0, -282668133 / 205662961, 2019193451 / 616988883, -1453857185 / 822651844),
-      (0.0, 40617522 / 29380423, -110615467 / 29380423, 69997945 / 29380423))
-
-# Compiled once and cached on disk (__pycache__).  The few functions called on every step and
-# stage are inlined into the loop at numba's level; the rest are left to LLVM, which inlines them
-# as it sees fit (all take scalars and tuples, so calls carry no reference counting).
-jit = njit(cache=True)
-inline = njit(cache=True, inline="always")
-
-
-# -- physics ----------------------------------------------------------------------------------
-f = inline(f_scalar)          # Eq. (2.2), :func:`stokescradle.lubrication.f_scalar`
-phi = inline(phi_scalar)      # its integral Phi, :func:`stokescradle.lubrication.phi_scalar`
-
-
-@inline
-def h_crit(P, v):
-    """Contact gap of a pair closing at speed v (:class:`stokescradle.contact.Rebound`)."""
-    h = P[H_MIN]
-    if v > 0.0:
-        if P[INV_PG] > 0.0:
-            h = max(h, math.sqrt(v * P[INV_PG]))
-        if P[C_E] > 0.0:
-            h = max(h, P[C_E] * v ** 0.4)
-    return h
-
-
-@inline
-def film(P, p):
-    return 1.0 if p == 0 else P[HF23]
-
-
-@inline
-def deriv(P, glued, y):
-    """(2.4), (4.1); with pair ``glued`` (0/1) held shut the other moves against the doublet
-    (§6.4).  Not finite where a gap has reached zero."""
-    St = P[ST]
-    if y[0] <= 0.0 and glued != 0 or y[1] <= 0.0 and glued != 1:
-        return _NAN4
-    if glued < 0:
-        a, b = y[2] * f(y[0], 1.0), y[3] * f(y[1], P[HF23])
-        r = 1.0 / St
-        return (-y[2], -y[3], (-a + 0.5 * b) * r, (-b + 0.5 * a) * r)
-    if glued == 1:
-        return (-y[2], 0.0, -0.75 * y[2] * f(y[0], 1.0) / St, 0.0)
-    return (0.0, -y[3], 0.0, -0.75 * y[3] * f(y[1], P[HF23]) / St)
-
-
-@inline
-def event(P, k, y):
-    """Event k: film edge of pair k//2 (k even, either direction) or its contact gap (k odd,
-    closing only).  Positive before the event."""
-    p = k // 2
-    if k % 2 == 0:
-        return y[p] - film(P, p)
-    return y[p] - h_crit(P, y[2 + p])
-
-
-@inline
-def _enabled(glued, k):
-    return glued < 0 or k // 2 == 1 - glued
-
-
-@inline
-def _direction(k):
-    return -1.0 if k % 2 == 1 else 0.0
+#: tolerances and limits (validated by :class:`stokescradle.params.Settings`); ``exact_pairs``:
+#: 1-D phases by quadrature (True) or integrated (False, for comparison)
+Numerics = namedtuple("Numerics", "rtol atol v_rest t_max max_events max_steps max_step first_step "
+                                  "exact_pairs")
+Book = namedtuple("Book", "n_contacts contacted full_sep e12_s integrated scale")
+#: what to record: the trajectory (``record``), continued to ``t_out`` after the end is certain
+#: (nan: to the end)
+Rec = namedtuple("Rec", "record t_out")
+#: one run; ``n_events``, ``n_states``, ``n_phases`` are the rows written to (or, beyond their
+#: length, wanted by) the caller's logs
+Run = namedtuple("Run", "status sep12 sep23 v12 v23 full_sep e12_s n_contacts t_end nfev steps "
+                        "zero decisive scale n_events n_states n_phases")
+PHASE_KINDS = ("free", "pair", "glued", "coupled")
+FREE, PAIR, GLUED, COUPLED = range(4)
+MODELS = ("closed form", "quadrature", "DOP54", "scipy")
+CLOSED, QUADRATURE, DOP54, SCIPY = range(4)
+ZERO_RULES = ("", "closed form", "converged")
+RUNNING = -1
+MAX_CHAIN = 100_000
+EPS = 2.220446049250313e-16
 
 
 @jit
-def _set(y, i, v):
-    """y with component i replaced (y is an immutable 4-tuple)."""
-    return (v if i == 0 else y[0], v if i == 1 else y[1], v if i == 2 else y[2], v if i == 3 else y[3])
-
-
-# -- hard contacts, certificate, drift --------------------------------------------------------
-@jit
-def at_contact(P, y, r, glued):
-    return y[2 + r] > 0.0 and (glued == r or y[r] - h_crit(P, y[2 + r]) <= 1e-12)
+def phase_kind(kin):
+    if kin.glued >= 0:
+        return GLUED if inside(kin, 1 - kin.glued) != 0 else FREE
+    n = kin.in0 + kin.in1
+    return FREE if n == 0 else (PAIR if n == 1 else COUPLED)
 
 
 @jit
-def chain(P, v_rest, y, p, glued, pairs):
-    """Apply (4.3) to pair p, then to any pair left at its contact gap and closing, in turn.
+def at_contact(P, kin, r):
+    """Pair r is closing at (or, to rounding, past) its contact gap, or glued and pushed."""
+    v = speed(kin, r)
+    if v <= 0.0:
+        return False
+    return kin.glued == r or gap(kin, r) <= contact_gap(P, inside(kin, r) != 0, v) * (1.0 + 1e-12)
 
-    A pair pushed shut by its neighbour's film and approaching at most ``v_rest`` is glued (the
-    limit of its chatter, :mod:`stokescradle.outcome`).  Writes the pair of each contact into
-    ``pairs`` (its length is the limit of one chain).  Returns (state, glued, number of
-    contacts: negative if the chain did not end within the limit)."""
-    e = P[E_DRY]
-    for k in range(1, pairs.size + 1):
+
+@jit
+def _with(kin, p, vp, vq, glued):
+    if p == 0:
+        return Kin(kin.t, kin.h0, kin.h1, vp, vq, kin.in0, kin.in1, glued)
+    return Kin(kin.t, kin.h0, kin.h1, vq, vp, kin.in0, kin.in1, glued)
+
+
+@jit
+def chain(P, v_rest, kin, p, ev, n_ev):
+    """(4.3) at pair p, then at any pair left at its contact gap and closing, in turn (module
+    docstring).  Returns (kin, n_ev, contacts, ended): ``ended`` is False if the chain was still
+    going after MAX_CHAIN contacts."""
+    e = P.e_dry
+    start = max(abs(kin.v0), abs(kin.v1))
+    for k in range(1, MAX_CHAIN + 1):
         q = 1 - p
-        vb = y[2 + p]
-        v_q = y[2 + q] + 0.5 * (1.0 + e) * vb
-        if glued != p and vb <= v_rest and y[q] < film(P, q) and v_q > 0.0:
-            y = _set(_set(y, 2 + p, 0.0), 2 + q, y[2 + q] + 0.5 * vb)    # (4.3) with e_dry = 0
-            glued = p
+        vb, vq = speed(kin, p), speed(kin, q) + 0.5 * (1.0 + e) * speed(kin, p)
+        if kin.glued != p and vb <= v_rest and inside(kin, q) != 0 and vq > 0.0:
+            kin = _with(kin, p, 0.0, speed(kin, q) + 0.5 * vb, p)      # (4.3) with e_dry = 0
         else:
-            y = _set(_set(y, 2 + p, -e * vb), 2 + q, v_q)
-            if glued == p:
-                glued = -1
-        pairs[k - 1] = p
-        if at_contact(P, y, q, glued):
+            kin = _with(kin, p, -e * vb, vq, -1 if kin.glued == p else kin.glued)
+        n_ev = put_row(ev, n_ev, kin.t, float(p), float(CONTACT))
+        if max(abs(kin.v0), abs(kin.v1)) <= 1e-15 * start:         # inelastic collapse: its limit
+            return Kin(kin.t, kin.h0, kin.h1, 0.0, 0.0, kin.in0, kin.in1, kin.glued), n_ev, k, True
+        if at_contact(P, kin, q):
             p = q
-        elif not at_contact(P, y, p, glued):
-            return y, glued, k
-    return y, glued, -pairs.size
+        elif not at_contact(P, kin, p):
+            return kin, n_ev, k, True
+    return kin, n_ev, MAX_CHAIN, False
 
 
 @jit
-def verdict(P, y, glued, v_zero):
-    """(certain, sep12, sep23, v12_final, v23_final): the certificate of
-    :mod:`stokescradle.outcome`."""
-    St = P[ST]
-    hf0, hf1 = 1.0, P[HF23]
-    in0, in1 = y[0] < hf0, y[1] < hf1
-    none = (False, False, False, 0.0, 0.0)
-    if glued >= 0:
-        q = 1 - glued
-        hq, vq, hfq = y[q], y[2 + q], film(P, q)
-        if hq >= hfq or vq <= 0.0:
-            return none
-        K = 4.0 / 3.0 * St * vq - phi(hq, hfq)
-        if K + phi(max(h_crit(P, vq), 1e-300), hfq) <= 0.0:
-            return True, False, False, 0.0, 0.0
-        return none
-    if not in0 and not in1:
-        if y[2] <= v_zero and y[3] <= v_zero:
-            return True, True, True, y[2], y[3]
-        return none
-    if in0 and in1:
-        u0, u1 = phi(y[0], hf0), phi(y[1], hf1)
-        K0 = St * y[2] - u0 + u1 / 2.0
-        K1 = St * y[3] - u1 + u0 / 2.0
-        s0, s1 = -(4.0 / 3.0) * (K0 + K1 / 2.0), -(4.0 / 3.0) * (K1 + K0 / 2.0)
-        En = y[2] * y[2] + y[2] * y[3] + y[3] * y[3]
-        r = 4.0 / 3.0 * St * math.sqrt(En)
-        hc = max(h_crit(P, math.sqrt(4.0 * En / 3.0)), 1e-300)
-        if s0 + r < 0.0 and s1 + r < 0.0 and s0 - r > phi(hc, hf0) and s1 - r > phi(hc, hf1):
-            return True, False, False, 0.0, 0.0
-        return none
-    p = 0 if in0 else 1
-    q = 1 - p
-    hfp = film(P, p)
-    vp, vq = y[2 + p], y[2 + q]
-    php = phi(y[p], hfp)
-    Kp = St * vp - php
-    Kq = St * vq + php / 2.0
-    if vp < 0.0 and Kp < 0.0:                          # p escapes: both separate
-        if vq <= v_zero:
-            if p == 0:
-                return True, True, True, Kp / St, Kq / St
-            return True, True, True, Kq / St, Kp / St
-        return none
-    if vp > 0.0 and Kp + phi(max(h_crit(P, vp), 1e-300), hfp) > 0.0:
-        return none                                    # p may still reach contact
-    vq_final = (Kq + Kp / 2.0) / St                    # p comes to rest where Phi_p = -K_p
-    if vq <= v_zero and vq_final <= v_zero:
-        if p == 0:
-            return True, False, True, 0.0, vq_final
-        return True, True, False, vq_final, 0.0
-    return none
+def _contacts(P, N, kin, p, book, ev, n_ev):
+    kin, n_ev, n, ended = chain(P, N.v_rest, kin, p, ev, n_ev)
+    book = Book(book.n_contacts + n, True, book.full_sep, book.e12_s, book.integrated, book.scale)
+    return kin, book, n_ev, RUNNING if ended else ST_CHAIN
 
 
 @jit
-def drift(P, y, v_zero):
-    """Fast-forward over a drift (:mod:`stokescradle.outcome`): one pair p stalled in its film,
-    the other q outside it and closing.  Returns (dt, q, state at q's film edge); q = -1 when
-    there is no such drift."""
-    St = P[ST]
-    in0, in1 = y[0] < 1.0, y[1] < P[HF23]
-    if in0 == in1:
-        return -1.0, -1, y
-    p = 0 if in0 else 1
-    q = 1 - p
-    if abs(y[2 + p]) > v_zero:
-        return -1.0, -1, y
-    hfp = film(P, p)
-    php = phi(y[p], hfp)
-    Kp = St * y[2 + p] - php
-    vq = (St * y[2 + q] + php / 2.0 + Kp / 2.0) / St
-    dt = (y[q] - film(P, q)) / vq if vq > v_zero else 0.0
-    if dt < 10.0 or -Kp >= 0.0:                       # short drifts are simply integrated
-        return -1.0, -1, y
-    lo, hi = y[p], y[p]
-    while phi(lo, hfp) + Kp > 0.0:
-        lo *= 0.999
-    while phi(hi, hfp) + Kp < 0.0:
-        hi = min(hfp, hi * 1.001 + 1e-300)
-    h_star = lo
-    if lo < hi:
-        h_star = _brent(1, P, p, y, 0.0, (_ZERO4, _ZERO4, _ZERO4, _ZERO4), hfp, Kp, lo, hi, 1e-16)
-    if h_star <= h_crit(P, 0.0):
-        return -1.0, -1, y
-    y = _set(_set(y, p, h_star), 2 + p, 0.0)
-    return dt, q, _set(_set(y, 2 + q, vq), q, film(P, q))
+def _set_inside(kin, p, entered):
+    value = 1 if entered else 0
+    if p == 0:
+        return Kin(kin.t, kin.h0, kin.h1, kin.v0, kin.v1, value, kin.in1, kin.glued)
+    return Kin(kin.t, kin.h0, kin.h1, kin.v0, kin.v1, kin.in0, value, kin.glued)
 
 
 @jit
-def certify(P, y, glued, v_zero, may_jump):
-    """:func:`verdict`, and if the end is not certain yet (in a free phase, ``may_jump``) a
-    :func:`drift` to fast-forward over: (certain, sep12, sep23, v12_final, v23_final, dt, q, state)."""
-    have, s12, s23, v12f, v23f = verdict(P, y, glued, v_zero)
-    dt, q, y_jump = -1.0, -1, y
-    if not have and glued < 0 and may_jump:
-        dt, q, y_jump = drift(P, y, v_zero)
-    return have, s12, s23, v12f, v23f, dt, q, y_jump
-
-
-# -- integrator pieces ------------------------------------------------------------------------
-@jit
-def _comb(y, h, c, k0, k1, k2, k3, k4, k5):
-    """y + h (c0 k0 + ... + c5 k5)."""
-    return (y[0] + h * _dot6(c, 0, k0, k1, k2, k3, k4, k5), y[1] + h * _dot6(c, 1, k0, k1, k2, k3, k4, k5),
-            y[2] + h * _dot6(c, 2, k0, k1, k2, k3, k4, k5), y[3] + h * _dot6(c, 3, k0, k1, k2, k3, k4, k5))
-
-
-@jit
-def _dot6(c, d, k0, k1, k2, k3, k4, k5):
-    return c[0] * k0[d] + c[1] * k1[d] + c[2] * k2[d] + c[3] * k3[d] + c[4] * k4[d] + c[5] * k5[d]
-
-
-@jit
-def _qdot(d, j, k0, k1, k2, k3, k4, k5, k6):
-    return (k0[d] * _D[0][j] + k1[d] * _D[1][j] + k2[d] * _D[2][j] + k3[d] * _D[3][j]
-            + k4[d] * _D[4][j] + k5[d] * _D[5][j] + k6[d] * _D[6][j])
+def transition(P, N, end, book, ev, n_ev):
+    """Apply what ended a phase (module docstring).  Returns (kin, book, n_ev, status); status
+    is RUNNING while the run goes on."""
+    kin, p, status = end.kin, end.pair, RUNNING
+    if end.kind == TOUCH:
+        kin = _set_inside(kin, p, end.kind == TOUCH)
+        n_ev = put_row(ev, n_ev, kin.t, float(p), float(TOUCH))
+        if at_contact(P, kin, p):
+            kin, book, n_ev, status = _contacts(P, N, kin, p, book, ev, n_ev)
+    elif end.kind == SEPARATE:
+        kin = _set_inside(kin, p, end.kind == TOUCH)
+        n_ev = put_row(ev, n_ev, kin.t, float(p), float(SEPARATE))
+        e12_s = -kin.v0 if p == 0 and math.isnan(book.e12_s) else book.e12_s
+        full = book.full_sep or (book.contacted and inside(kin, 1 - p) == 0)
+        book = Book(book.n_contacts, book.contacted, full, e12_s, book.integrated, book.scale)
+    elif end.kind == CONTACT:
+        kin, book, n_ev, status = _contacts(P, N, kin, p, book, ev, n_ev)
+    elif end.kind == FINAL:
+        status = ST_AMBIGUOUS if end.zero > 0.0 and book.integrated else ST_CERTIFIED
+    elif end.kind != SEALED:
+        status = p
+    if status == RUNNING and n_ev > N.max_events:
+        status = ST_MAX_EVENTS
+    return kin, book, n_ev, status
 
 
 @jit
-def _qrow(d, k0, k1, k2, k3, k4, k5, k6):
-    return (_qdot(d, 0, k0, k1, k2, k3, k4, k5, k6), _qdot(d, 1, k0, k1, k2, k3, k4, k5, k6),
-            _qdot(d, 2, k0, k1, k2, k3, k4, k5, k6), _qdot(d, 3, k0, k1, k2, k3, k4, k5, k6))
+def resolution(P, N, kin, book):
+    """(res, book): the resolution of a decisive speed (module docstring) and the updated scale."""
+    K0, K1 = invariants(P, kin)
+    M = 1.0 + (abs(K0) + abs(K1) + abs(phi(kin.h0, 1.0)) + abs(phi(kin.h1, P.hf23))) / P.St
+    book = Book(book.n_contacts, book.contacted, book.full_sep, book.e12_s, book.integrated,
+                max(book.scale, M))
+    if book.integrated:
+        return 100.0 * (N.rtol + N.atol) * book.scale, book
+    return 1e3 * EPS * book.scale, book
 
 
 @jit
-def _coeffs(k0, k1, k2, k3, k4, k5, k6):
-    """Q[d][j] = sum_m K_m[d] D[m][j]: the quartic interpolant's coefficients."""
-    return (_qrow(0, k0, k1, k2, k3, k4, k5, k6), _qrow(1, k0, k1, k2, k3, k4, k5, k6),
-            _qrow(2, k0, k1, k2, k3, k4, k5, k6), _qrow(3, k0, k1, k2, k3, k4, k5, k6))
-
-
-@inline
-def _dense(y0, h, Q, s):
-    """y(t0 + s h) on the step's quartic interpolant."""
-    s2 = s * s
-    s3, s4 = s2 * s, s2 * s2
-    return (y0[0] + h * (Q[0][0] * s + Q[0][1] * s2 + Q[0][2] * s3 + Q[0][3] * s4),
-            y0[1] + h * (Q[1][0] * s + Q[1][1] * s2 + Q[1][2] * s3 + Q[1][3] * s4),
-            y0[2] + h * (Q[2][0] * s + Q[2][1] * s2 + Q[2][2] * s3 + Q[2][3] * s4),
-            y0[3] + h * (Q[3][0] * s + Q[3][1] * s2 + Q[3][2] * s3 + Q[3][3] * s4))
+def start(P, h23_0, doublet):
+    """The state at t = 0 (§4): the 1-2 films touch, v12 = 1; the 2-3 pair at rest at h23_0."""
+    return Kin(0.0, 1.0, h23_0, 1.0, 0.0, 1, 1 if h23_0 <= P.hf23 else 0, 1 if doublet else -1)
 
 
 @jit
-def _root_fn(mode, P, k, y0, h, Q, c0, c1, s):
-    if mode == 0:                                      # event k on the dense output
-        return event(P, k, _dense(y0, h, Q, s))
-    return phi(s, c0) + c1                             # rest gap of a stalled pair
+def begin(P, h23_0, doublet, N, ev):
+    """(kin, book, n_ev, status) at t = 0 (§4): the 1-2 films touch, the 2-3 films too if
+    h23_0 <= hf23; a criterion met where the films touch (Pg <= 1) makes contact at once."""
+    kin = start(P, h23_0, doublet)
+    n_ev = put_row(ev, np.int64(0), 0.0, 0.0, float(TOUCH))
+    if kin.in1 != 0:
+        n_ev = put_row(ev, n_ev, 0.0, 1.0, float(TOUCH))
+    book = Book(np.int64(0), False, False, np.nan, False, 1.0)
+    status = RUNNING
+    for p in range(2):
+        if status == RUNNING and at_contact(P, kin, p):
+            kin, book, n_ev, status = _contacts(P, N, kin, p, book, ev, n_ev)
+    return kin, book, n_ev, status
 
 
 @jit
-def _brent(mode, P, k, y0, h, Q, c0, c1, xa, xb, xtol):
-    """scipy.optimize.brentq (its C source, ported), rtol = 4 eps."""
-    rtol = 4.0 * 2.220446049250313e-16
-    xpre, xcur = xa, xb
-    xblk, fblk, spre, scur = 0.0, 0.0, 0.0, 0.0
-    fpre = _root_fn(mode, P, k, y0, h, Q, c0, c1, xpre)
-    fcur = _root_fn(mode, P, k, y0, h, Q, c0, c1, xcur)
-    if fpre == 0.0:
-        return xpre
-    if fcur == 0.0:
-        return xcur
-    for _ in range(100):
-        if fpre != 0.0 and fcur != 0.0 and (fpre < 0.0) != (fcur < 0.0):
-            xblk, fblk = xpre, fpre
-            spre = scur = xcur - xpre
-        if abs(fblk) < abs(fcur):
-            xpre, xcur, xblk = xcur, xblk, xcur
-            fpre, fcur, fblk = fcur, fblk, fcur
-        delta = (xtol + rtol * abs(xcur)) / 2.0
-        sbis = (xblk - xcur) / 2.0
-        if fcur == 0.0 or abs(sbis) < delta:
-            return xcur
-        if abs(spre) > delta and abs(fcur) < abs(fpre):
-            if xpre == xblk:
-                stry = -fcur * (xcur - xpre) / (fcur - fpre)
-            else:
-                dpre = (fpre - fcur) / (xpre - xcur)
-                dblk = (fblk - fcur) / (xblk - xcur)
-                stry = -fcur * (fblk * dblk - fpre * dpre) / (dblk * dpre * (fblk - fpre))
-            if 2.0 * abs(stry) < min(abs(spre), 3.0 * abs(sbis) - delta):
-                spre, scur = scur, stry
-            else:
-                spre, scur = sbis, sbis
+def settle(P, N, end, integrated, book, ev, n_ev):
+    """(kin, book, n_ev, status) after a phase that ended with ``end`` (``integrated``: by an
+    integrator, which sets the resolution of decisive speeds, :func:`resolution`)."""
+    if integrated:
+        book = Book(book.n_contacts, book.contacted, book.full_sep, book.e12_s, True, book.scale)
+    return transition(P, N, end, book, ev, n_ev)
+
+
+@jit
+def _attempt(P, h23_0, doublet, N, rec, ev, tr, ph):
+    """One run of the machine (the state after it is final or a limit); with ``rec.record`` the
+    final phase is recorded once more, to ``rec.t_out``, after the end is certain."""
+    kin, book, n_ev, status = begin(P, h23_0, doublet, N, ev)
+    n_tr, n_ph, steps, nfev = np.int64(0), np.int64(0), np.int64(0), np.int64(0)
+    final, first, decisive, exact, replay = kin, kin, 0.0, N.exact_pairs, False
+    while status == RUNNING or replay:
+        res, book = resolution(P, N, kin, book)
+        lim = Lim(N.t_max, True, rec.record, res)
+        if replay:
+            kin, lim = first, Lim(rec.t_out if rec.t_out > final.t else final.t, False, True, 0.0)
+        first, n_first, kind = kin, n_tr, phase_kind(kin)
+        if kind == FREE:
+            end, n_tr = free_phase(P, kin, lim, tr, n_tr)
+            model = CLOSED
+        elif kind != COUPLED and exact:
+            end, n_tr = pair_phase(P, kin, lim, tr, n_tr)
+            model = QUADRATURE
         else:
-            spre, scur = sbis, sbis
-        xpre, fpre = xcur, fcur
-        xcur += scur if abs(scur) > delta else (delta if sbis > 0 else -delta)
-        fcur = _root_fn(mode, P, k, y0, h, Q, c0, c1, xcur)
-    return xcur
-
-
-@inline
-def _finite(x):
-    return math.isfinite(x[0]) and math.isfinite(x[1]) and math.isfinite(x[2]) and math.isfinite(x[3])
-
-
-@inline
-def _sign(x):
-    return 1.0 if x > 0.0 else (-1.0 if x < 0.0 else 0.0)
-
-
-@inline
-def _crossed(left, right, direction):
-    if direction > 0:
-        return left < 0 and right > 0
-    if direction < 0:
-        return left > 0 and right < 0
-    return left * right < 0
-
-
-@jit
-def _locate(P, k, y0, h, Q, s_a, s_b, left_sign):
-    """Root of event k in (s_a, s_b], the event having ``left_sign`` just after s_a; a return to
-    zero within the step (a bounce of any height) is found by a geometric search towards s_a."""
-    if _sign(event(P, k, _dense(y0, h, Q, s_a))) != left_sign:
-        s = s_b
-        while True:
-            s = s_a + 0.5 * (s - s_a)
-            if s - s_a < 1e-15:
-                return s_a
-            if _sign(event(P, k, _dense(y0, h, Q, s))) == left_sign:
-                s_a = s
-                break
-    return _brent(0, P, k, y0, h, Q, 0.0, 0.0, s_a, s_b, XTOL)
-
-
-@jit
-def _norm(x, y0, y1, rtol, atol):
-    acc = 0.0
-    for d in range(4):
-        sc = atol + max(abs(y0[d]), abs(y1[d])) * rtol
-        acc += (x[d] / sc) ** 2
-    return math.sqrt(acc / 4.0)
-
-
-@jit
-def _initial_step(P, glued, y0, f0, rtol, atol):
-    """scipy's select_initial_step for order 5 (one extra right-hand side)."""
-    d0, d1 = _norm(y0, y0, _ZERO4, rtol, atol), _norm(f0, y0, _ZERO4, rtol, atol)
-    h0 = 1e-6 if d0 < 1e-5 or d1 < 1e-5 else 0.01 * d0 / d1
-    f1 = deriv(P, glued, (y0[0] + h0 * f0[0], y0[1] + h0 * f0[1], y0[2] + h0 * f0[2], y0[3] + h0 * f0[3]))
-    df = (f1[0] - f0[0], f1[1] - f0[1], f1[2] - f0[2], f1[3] - f0[3])
-    d2 = _norm(df, y0, _ZERO4, rtol, atol) / h0
-    h1 = max(1e-6, h0 * 1e-3) if max(d1, d2) <= 1e-15 else (0.01 / max(d1, d2)) ** (1.0 / ORDER)
-    return min(100.0 * h0, h1)
-
-
-@jit
-def _start_signs(P, y, fy, signs, zero):
-    """Sign of each event just after the start of a phase (an event at zero to rounding takes
-    the sign of its rate along the flow)."""
-    ymax, fmax = 0.0, 0.0
-    for d in range(4):
-        ymax, fmax = max(ymax, abs(y[d])), max(fmax, abs(fy[d]))
-    dd = 1e-7 / (1.0 + fmax)
-    yp = (y[0] + dd * fy[0], y[1] + dd * fy[1], y[2] + dd * fy[2], y[3] + dd * fy[3])
-    ym = (y[0] - dd * fy[0], y[1] - dd * fy[1], y[2] - dd * fy[2], y[3] - dd * fy[3])
-    for k in range(4):
-        v = event(P, k, y)
-        zero[k] = abs(v) <= 1e-13 * (1.0 + ymax)
-        signs[k] = _sign(v)
-        if zero[k]:
-            signs[k] = _sign(event(P, k, yp) - event(P, k, ym))
-
-
-@jit
-def _put_event(ev, n, t, pair, kind):
-    if n >= ev.shape[0]:
-        big = np.empty((2 * ev.shape[0] + 16, 3))
-        big[:n] = ev[:n]
-        ev = big
-    ev[n, 0], ev[n, 1], ev[n, 2] = t, pair, kind
-    return ev
-
-
-@jit
-def _put_state(tr, n, t, y):
-    if n >= tr.shape[0]:
-        big = np.empty((2 * tr.shape[0] + 16, 5))
-        big[:n] = tr[:n]
-        tr = big
-    tr[n, 0], tr[n, 1], tr[n, 2], tr[n, 3], tr[n, 4] = t, y[0], y[1], y[2], y[3]
-    return tr
-
-
-# -- one trajectory ---------------------------------------------------------------------------
-@jit
-def run_one(P, h23_0, doublet, S, record):
-    """Simulate one collision to a certified end or a limit.
-
-    Returns (status, sep12, sep23, v12_final, v23_final, full_sep, e12_s, n_contacts, t_end, nfev,
-    events (n, 3): t, pair, kind, trajectory (m, 5): t, h12, h23, v12, v23); the trajectory (the
-    ``N_SAMPLES`` dense points of every step) is empty unless ``record``.
-    """
-    rtol, atol, v_rest, v_zero = S[RTOL], S[ATOL], S[V_REST], S[V_ZERO]
-    t_max, t_out = S[T_MAX], S[T_OUT]
-    has_out = not math.isnan(t_out)
-    t_stop = max(t_out, 0.0) if has_out else t_max
-    ev = np.empty((16, 3))
-    tr = np.empty((256 if record else 0, 5))
-    n_ev, n_tr = 0, 0
-    y = (1.0, h23_0, 1.0, 0.0)
-    t, h = 0.0, S[FIRST_STEP]
-    glued = 1 if doublet else -1
-    ev = _put_event(ev, 0, 0.0, 0, TOUCH)
-    n_ev = 1
-    if h23_0 <= P[HF23]:
-        ev = _put_event(ev, 1, 0.0, 1, TOUCH)
-        n_ev = 2
-    n_contacts, contacted, full_sep, e12_s = 0, False, False, np.nan
-    have, sep12, sep23, vf12, vf23, t_verdict = False, False, False, 0.0, 0.0, np.nan
-    status, fired, steps, nfev = CERTIFIED, -1, 0, 0
-    vals = np.empty((N_SAMPLES, 4))
-    signs, zero = np.empty(4), np.empty(4, np.bool_)
-    pairs = np.empty(1000, np.int64)
-    jump_dt, jump_q, y_jump = -1.0, -1, y
-    while True:
-        # ---- one phase: integrate to the first event, t_end, or a certain end --------------
-        t_end = min(t_stop, t_max) if have else t_max
-        fy = deriv(P, glued, y)
-        nfev += 1
-        if not h > 0.0 or not math.isfinite(h):
-            h = _initial_step(P, glued, y, fy, rtol, atol)
-            nfev += 1
-        _start_signs(P, y, fy, signs, zero)
-        reason, hit = _TEND, -1
-        for k in range(4):
-            if _enabled(glued, k) and zero[k] and k != fired and _direction(k) != 0 and signs[k] == _direction(k):
-                reason, hit = _EV, k
-                break
-        if record and hit < 0:
-            tr = _put_state(tr, n_tr, t, y)
-            n_tr += 1
-        while hit < 0:
-            h = min(h, S[MAX_STEP], t_end - t)
-            # a stage at a gap through zero is not finite, and that propagates to k6
-            k0 = fy
-            k1 = deriv(P, glued, _comb(y, h, _A1, k0, _ZERO4, _ZERO4, _ZERO4, _ZERO4, _ZERO4))
-            k2 = deriv(P, glued, _comb(y, h, _A2, k0, k1, _ZERO4, _ZERO4, _ZERO4, _ZERO4))
-            k3 = deriv(P, glued, _comb(y, h, _A3, k0, k1, k2, _ZERO4, _ZERO4, _ZERO4))
-            k4 = deriv(P, glued, _comb(y, h, _A4, k0, k1, k2, k3, _ZERO4, _ZERO4))
-            k5 = deriv(P, glued, _comb(y, h, _A5, k0, k1, k2, k3, k4, _ZERO4))
-            y_new = _comb(y, h, _B, k0, k1, k2, k3, k4, k5)
-            k6 = deriv(P, glued, y_new)
-            nfev += 6
-            ok = _finite(k6)
-            if not ok:
-                h *= 0.25
-                continue
-            acc = 0.0
-            for d in range(4):
-                ed = h * (_E[0] * k0[d] + _E[1] * k1[d] + _E[2] * k2[d] + _E[3] * k3[d]
-                          + _E[4] * k4[d] + _E[5] * k5[d] + _E[6] * k6[d])
-                sc = atol + max(abs(y[d]), abs(y_new[d])) * rtol
-                acc += (ed / sc) ** 2
-            err = math.sqrt(acc / 4.0)
-            if err > 1.0:
-                h *= max(0.2, 0.9 * err ** (-1.0 / ORDER))
-                continue
-            steps += 1
-            h_next = h * min(10.0, max(0.2, 0.9 * max(err, 1e-10) ** (-1.0 / ORDER)))
-            Q = _coeffs(k0, k1, k2, k3, k4, k5, k6)
-            for j in range(N_SAMPLES):
-                v = _dense(y, h, Q, (j + 1.0) / N_SAMPLES)
-                vals[j, 0], vals[j, 1], vals[j, 2], vals[j, 3] = v
-            # first crossing of any enabled event within this step
-            s_hit = np.inf
-            for k in range(4):
-                if not _enabled(glued, k):
-                    continue
-                left, s_left = signs[k], 0.0
-                for j in range(N_SAMPLES):
-                    if s_left >= s_hit:
-                        break
-                    s = (j + 1.0) / N_SAMPLES
-                    right = _sign(event(P, k, (vals[j, 0], vals[j, 1], vals[j, 2], vals[j, 3])))
-                    if _crossed(left, right, _direction(k)):
-                        s_root = _locate(P, k, y, h, Q, s_left, s, left)
-                        if s_root < s_hit:
-                            hit, s_hit = k, s_root
-                        break
-                    if right != 0.0:
-                        left, s_left = right, s
-            if hit >= 0:
-                if record:
-                    for j in range(N_SAMPLES):
-                        if (j + 1.0) / N_SAMPLES < s_hit:
-                            tr = _put_state(tr, n_tr, t + (j + 1.0) / N_SAMPLES * h,
-                                            (vals[j, 0], vals[j, 1], vals[j, 2], vals[j, 3]))
-                            n_tr += 1
-                t, y = t + s_hit * h, _dense(y, h, Q, s_hit)
-                if record:
-                    tr = _put_state(tr, n_tr, t, y)
-                    n_tr += 1
-                reason = _EV
-                break
-            for k in range(4):
-                if _enabled(glued, k):
-                    r = _sign(event(P, k, y_new))
-                    if r != 0.0:
-                        signs[k] = r
-            if record:
-                for j in range(N_SAMPLES):
-                    tr = _put_state(tr, n_tr, t + (j + 1.0) / N_SAMPLES * h,
-                                    (vals[j, 0], vals[j, 1], vals[j, 2], vals[j, 3]))
-                    n_tr += 1
-            t, y, fy, h = t + h, y_new, k6, h_next
-            # is the end certain (or a drift to fast-forward)?
-            if not have:
-                have, sep12, sep23, vf12, vf23, jump_dt, jump_q, y_jump = certify(P, y, glued, v_zero, not has_out)
-                if have:
-                    t_verdict = t
-            if jump_q >= 0 or (have and (not has_out or t >= t_out)):
-                reason = _CB
-                break
-            if t >= t_end:
-                reason = _TEND
-                break
-            if steps >= S[MAX_STEPS]:
-                reason = _MAXSTEPS
-                break
-        # ---- what stopped the phase ------------------------------------------------------
-        if (reason == _CB or reason == _TEND) and have:
+            end, n_tr, steps, nfev = integrated_phase(P, N, kin, lim, tr, n_tr, steps, nfev)
+            model = DOP54
+        if replay:
+            n_tr = put_state(tr, n_tr, end.kin.t, end.kin.h0, end.kin.h1, end.kin.v0, end.kin.v1)
             break
-        take = False
-        if reason == _CB and jump_q >= 0:
-            take = True
-        elif reason != _EV:
-            status = ST_T_MAX if reason == _TEND else ST_MAX_STEPS
-            break
-        else:
-            p = hit // 2
-            fired = hit if hit % 2 == 0 else -1
-            if hit % 2 == 0:
-                opening = y[2 + p] < 0.0
-                ev = _put_event(ev, n_ev, t, p, SEPARATE if opening else TOUCH)
-                n_ev += 1
-                if opening:
-                    if p == 0 and math.isnan(e12_s):
-                        e12_s = -y[2]
-                    if contacted and y[1 - p] >= film(P, 1 - p):
-                        full_sep = True
-            else:
-                y, glued, kc = chain(P, v_rest, y, p, glued, pairs)
-                contacted = True
-                n_contacts += abs(kc)
-                for j in range(abs(kc)):
-                    ev = _put_event(ev, n_ev, t, pairs[j], CONTACT)
-                    n_ev += 1
-                if kc < 0:
-                    status = ST_CHAIN
-                    break
-            if n_ev > S[MAX_EVENTS]:
-                status = ST_MAX_EVENTS
-                break
-            if not have:
-                have, sep12, sep23, vf12, vf23, jump_dt, jump_q, y_jump = certify(P, y, glued, v_zero, not has_out)
-                if have:
-                    t_verdict = t
-                take = jump_q >= 0
-            if have and (not has_out or t >= t_out):
-                break
-        if take:
-            # the drift fast-forward; beyond t_max the run is undetermined
-            q = jump_q
-            jump_q = -1
-            if t + jump_dt > t_max:
-                status = ST_T_MAX
-                break
-            t, y, fired = t + jump_dt, y_jump, -1
-            ev = _put_event(ev, n_ev, t, q, TOUCH)
-            n_ev += 1
-            if record:
-                tr = _put_state(tr, n_tr, t, y)
-                n_tr += 1
-    if have:
-        status = CERTIFIED
-    elif status == CERTIFIED:
-        status = ST_T_MAX
-    t_end_out = t_verdict if (have and not has_out) else t
-    return (status, sep12, sep23, vf12, vf23, full_sep, e12_s, n_contacts, t_end_out, nfev,
-            ev[:n_ev].copy(), tr[:n_tr].copy())
+        n_ph = put_row(ph, n_ph, kin.t, float(kind), float(model))
+        exact = N.exact_pairs or end.kind == SEALED
+        if end.kind == FINAL:
+            final, decisive, n_tr = end.kin, end.zero, n_first    # the final phase: replayed
+        elif rec.record:
+            n_tr = put_state(tr, n_tr, end.kin.t, end.kin.h0, end.kin.h1, end.kin.v0, end.kin.v1)
+        kin, book, n_ev, status = settle(P, N, end, model == DOP54, book, ev, n_ev)
+        replay = rec.record and (status == ST_CERTIFIED or status == ST_AMBIGUOUS)
+    return summary(final, kin, book, status, decisive, nfev, steps, n_ev, n_tr, n_ph)
 
 
 @jit
-def run_batch(Ps, h23_0, doublet, S, out_i, out_f):
-    """:func:`run_one` for every row of ``Ps`` (n, 6); summaries into ``out_i`` (n, 5): status,
-    sep12, sep23, full_sep, n_contacts, and ``out_f`` (n, 5): v12_final, v23_final, e12_s, t_end,
-    nfev."""
-    no_record = Ps.shape[0] < 0     # False, but not a literal: shares run_one's code with simulate()
+def summary(final, kin, book, status, decisive, nfev, steps, n_ev, n_tr, n_ph):
+    """The :data:`Run` of a run that ended with ``status`` (``final``: the limit state)."""
+    sep12, sep23 = final.in0 == 0, final.in1 == 0
+    return Run(status, sep12, sep23, final.v0 if sep12 else 0.0, final.v1 if sep23 else 0.0,
+               book.full_sep, book.e12_s, book.n_contacts, final.t if status == ST_CERTIFIED else kin.t,
+               nfev, steps, 1 if decisive > 0.0 else 0, decisive, book.scale, n_ev, n_tr, n_ph)
+
+
+@jit
+def converged(r, r2):
+    """The outcome of the convergence test (module docstring): ``r`` ended ambiguous, ``r2`` is the
+    same collision with tolerances 1000 times tighter."""
+    status, zero = r2.status, r2.zero
+    if status == ST_AMBIGUOUS:
+        shrank = r2.decisive <= 0.1 * r.decisive or r2.decisive <= 1e3 * EPS * r2.scale
+        status, zero = (ST_CERTIFIED, 2) if shrank else (ST_ZERO_UNDECIDED, 0)
+    return Run(status, r2.sep12, r2.sep23, r2.v12, r2.v23, r2.full_sep, r2.e12_s, r2.n_contacts,
+               r2.t_end, r.nfev + r2.nfev, r.steps + r2.steps, zero, r2.decisive, r2.scale,
+               r2.n_events, r2.n_states, r2.n_phases)
+
+
+@jit
+def tighter(N):
+    return Numerics(max(N.rtol / 1000.0, 100.0 * EPS), max(N.atol / 1000.0, 1e-300), N.v_rest,
+                    N.t_max, N.max_events, N.max_steps, N.max_step, N.first_step, N.exact_pairs)
+
+
+#: columns of the summaries written by :func:`run_many`
+INT_COLUMNS = ("status", "sep12", "sep23", "full_sep", "n_contacts", "zero", "steps", "n_events",
+               "n_states", "n_phases")
+FLOAT_COLUMNS = ("v12", "v23", "e12_s", "t_end", "nfev")
+
+
+@jit
+def run_many(Ps, h23_0, doublet, N, rec, ev, tr, ph, out_i, out_f):
+    """One collision to a certified end or a limit for every row of ``Ps`` (n, 6: the fields of
+    Params): the one compiled entry point.  Summaries go into ``out_i`` (INT_COLUMNS) and
+    ``out_f`` (FLOAT_COLUMNS); the logs ``ev`` (events), ``tr`` (states, if ``rec.record``) and
+    ``ph`` (phases) hold the last collision (pass empty ones for summaries only) and, when the
+    convergence test ran, its second run."""
     for j in range(Ps.shape[0]):
-        P = (Ps[j, 0], Ps[j, 1], Ps[j, 2], Ps[j, 3], Ps[j, 4], Ps[j, 5])
-        r = run_one(P, h23_0[j], doublet[j], S, no_record)
-        out_i[j, 0], out_i[j, 1], out_i[j, 2], out_i[j, 3], out_i[j, 4] = r[0], r[1], r[2], r[5], r[7]
-        out_f[j, 0], out_f[j, 1], out_f[j, 2], out_f[j, 3], out_f[j, 4] = r[3], r[4], r[6], r[8], r[9]
+        P = Params(Ps[j, 0], Ps[j, 1], Ps[j, 2], Ps[j, 3], Ps[j, 4], Ps[j, 5])
+        r = _attempt(P, h23_0[j], doublet[j], N, rec, ev, tr, ph)
+        if r.status == ST_AMBIGUOUS:            # the convergence test (module docstring)
+            r = converged(r, _attempt(P, h23_0[j], doublet[j], tighter(N), rec, ev, tr, ph))
+        out_i[j, 0], out_i[j, 1], out_i[j, 2], out_i[j, 3] = r.status, r.sep12, r.sep23, r.full_sep
+        out_i[j, 4], out_i[j, 5], out_i[j, 6] = r.n_contacts, r.zero, np.int64(r.steps)
+        out_i[j, 7], out_i[j, 8], out_i[j, 9] = r.n_events, r.n_states, r.n_phases
+        out_f[j, 0], out_f[j, 1], out_f[j, 2], out_f[j, 3], out_f[j, 4] = r.v12, r.v23, r.e12_s, r.t_end, r.nfev
+
+
+def warm(part="all"):
+    """Compile (or load from the cache) the machine's entry point, or one of its parts with the
+    argument types the entry point passes them ("pair": the 1-D phase and the bookkeeping;
+    "coupled": the integrated and the free phases), so that :mod:`stokescradle.jit` can compile
+    the parts in parallel processes."""
+    P = Params(8.0, 1.0, 1.0, 0.05, 0.0, 0.0)
+    N = Numerics(1e-10, 1e-12, 1e-4, np.inf, 1e4, 2e5, np.inf, np.nan, True)
+    ev, tr, ph = np.empty((4, 3)), np.empty((4, 5)), np.empty((4, 3))
+    kin, lim, zero = start(P, 1.0, False), Lim(np.inf, True, False, 1e-13), np.int64(0)
+    if part == "pair":
+        pair_phase(P, kin, lim, tr, zero)
+        kin, book, n_ev, status = begin(P, 1.0, False, N, ev)
+        end, _ = pair_phase(P, kin, lim, tr, zero)
+        settle(P, N, end, False, book, ev, n_ev)
+        resolution(P, N, kin, book)
+    elif part == "coupled":
+        integrated_phase(P, N, kin, lim, tr, zero, zero, zero)
+        free_phase(P, kin, lim, tr, zero)
+    else:
+        out_i, out_f = np.zeros((1, len(INT_COLUMNS)), np.int64), np.zeros((1, len(FLOAT_COLUMNS)))
+        run_many(np.array([tuple(P)]), np.array([1.0]), np.array([False]), N, Rec(False, np.nan),
+                 ev, tr, ph, out_i, out_f)

@@ -14,21 +14,55 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field, replace
 
-from .contact import Rebound
+import numpy as np
+
+from .validate import check, choice, count, finite, flag, number, positive
 
 
-def _check(name: str, value, ok: bool, allowed: str):
-    if not ok:
-        raise ValueError(f"{name} = {value!r} is out of range: {name} must be {allowed}")
+METHODS = ("DOP54", "RK45", "DOP853", "Radau", "LSODA")
 
 
-def _finite(name, value):
-    try:
-        value = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} = {value!r} is not a number") from None
-    _check(name, value, math.isfinite(value), "finite")
-    return value
+@dataclass(frozen=True)
+class Settings:
+    """How a collision is computed; every field validated here, at the boundary.
+
+    ``rtol``, ``atol``: the integrator's tolerances (as scipy's RK45; rtol in [100 eps, 0.01],
+    atol in (0, 0.01]); ``method``: the compiled Dormand-Prince 5(4) ("DOP54", the default) or, for
+    comparison, a scipy OdeSolver; ``pairs``: the 1-D phases "exact" (closed forms and one
+    quadrature) or "integrate"d like the coupled ones (comparison); ``t_max`` (> 0, may be inf),
+    ``max_events``, ``max_steps``: the limits beyond which a run is ``undetermined``; ``v_rest``
+    (in [0, 0.1]): the approach speed below which a pushed-shut pair rests in contact
+    (:mod:`stokescradle.machine`); ``max_step`` (> 0, may be inf) and ``first_step`` (None: scipy's
+    choice) of the integrator.
+    """
+
+    rtol: float = 1e-10
+    atol: float = 1e-12
+    method: str = "DOP54"
+    pairs: str = "exact"
+    t_max: float = math.inf
+    max_events: int = 10_000
+    max_steps: int = 200_000
+    v_rest: float = 1e-4
+    max_step: float = math.inf
+    first_step: float | None = None
+
+    def __post_init__(self):
+        rtol = finite("rtol", self.rtol)
+        check("rtol", rtol, 100 * np.finfo(float).eps <= rtol <= 1e-2, "in [2.2e-14, 0.01]")
+        atol = finite("atol", self.atol)
+        check("atol", atol, 0 < atol <= 1e-2, "in (0, 0.01]")
+        choice("method", self.method, METHODS)
+        choice("pairs", self.pairs, ("exact", "integrate"))
+        v_rest = finite("v_rest", self.v_rest)
+        check("v_rest", v_rest, 0 <= v_rest <= 0.1, "in [0, 0.1]")
+        values = dict(rtol=rtol, atol=atol, v_rest=v_rest, t_max=positive("t_max", self.t_max, True),
+                      max_events=count("max_events", self.max_events),
+                      max_steps=count("max_steps", self.max_steps),
+                      max_step=positive("max_step", self.max_step, True),
+                      first_step=None if self.first_step is None else positive("first_step", self.first_step))
+        for k, v in values.items():
+            object.__setattr__(self, k, v)
 
 
 def resolve_Pg(kw: dict, St) -> dict:
@@ -41,13 +75,64 @@ def resolve_Pg(kw: dict, St) -> dict:
     return kw
 
 
+CRITERIA = ("h_min", "Pg", "c_e")
+
+
+def check_collisions(St, e_dry, h_min, Pg, c_e, hf23, d23, h23_0, doublet, rebound="single",
+                     points=True) -> np.ndarray:
+    """Validate collisions given as 1-D arrays (floats, nan where a criterion or h23_0 is not
+    given; ``doublet`` booleans), every rule of :class:`Collision` at once.  Returns h23_0 with
+    the default d23 + hf23 filled in.  The error names the parameter, its value, its allowed
+    range and, if ``points``, the index of the first point that breaks it."""
+    where = lambda mask: int(np.flatnonzero(mask)[0])
+
+    def fail(name, mask, values, allowed):
+        if np.any(mask):
+            j = where(mask)
+            raise ValueError(("point %d: " % j if points else "")
+                             + f"{name} = {float(values[j])!r} is out of range: {name} must be {allowed}")
+    with np.errstate(invalid="ignore"):
+        fail("St", ~(St > 0) | ~np.isfinite(St), St, "> 0 and finite")
+        fail("e_dry", ~((e_dry > 0) & (e_dry <= 1)), e_dry, "in (0, 1]")
+        choice("rebound", rebound, ("single", "largest"))
+        given = np.array([~np.isnan(a) for a in (h_min, Pg, c_e)])
+        count = given.sum(axis=0)
+        if np.any(count == 0):
+            raise ValueError(("point %d: " % where(count == 0) if points else "")
+                             + "h_min/Pg: give a rebound criterion: h_min in (0, 1), or Pg > 0 (or c_e > 0)")
+        if rebound != "largest" and np.any(count > 1):
+            j = where(count > 1)
+            raise ValueError(("point %d: " % j if points else "")
+                             + f"h_min/Pg: give only one of {[k for k, g in zip(CRITERIA, given[:, j]) if g]}, "
+                             "or rebound='largest' to apply the largest critical gap of §6.3")
+        fail("h_min", given[0] & ~((h_min > 0) & (h_min < 1)), h_min, "in (0, 1)")
+        for name, values, g in (("Pg", Pg, given[1]), ("c_e", c_e, given[2])):
+            fail(name, g & ~((values > 0) & np.isfinite(values)), values, "> 0 and finite")
+        fail("hf23", ~(hf23 > 0) | ~np.isfinite(hf23), hf23, "> 0 and finite")
+        fail("d23", ~(d23 >= 0) | ~np.isfinite(d23), d23, ">= 0 and finite")
+        own = ~np.isnan(h23_0)
+        fail("h23_0", own & (~(h23_0 > 0) | ~np.isfinite(h23_0)), h23_0, "> 0 and finite")
+        gap = np.where(own, h23_0, d23 + hf23)
+        low = given[0] & ~doublet & ~(gap > h_min)
+        if np.any(low):
+            j = where(low)
+            name = "h23_0" if own[j] else "d23 + hf23"
+            fail(name, low, gap, f"> h_min = {float(h_min[j])!r}: the 2-3 pair would start past its "
+                                 "contact gap" + ("" if own[j] else " (or give h23_0)"))
+    return gap
+
+
 @dataclass(frozen=True)
 class Collision:
-    """One three-sphere collision in dimensionless form (§4).
+    """One three-sphere collision in dimensionless form (§4), validated on construction.
 
-    Give exactly one of ``h_min`` (roughness, Eq. 6.2), ``Pg`` (glass transition, Eq. 6.7) or
-    ``c_e`` (elastohydrodynamic, Eq. 6.3); to combine several, pass ``rebound="largest"`` and the
-    largest critical gap applies (§6.3).
+    ``St`` = m v1_0 / (6 pi mu a**2) > 0; ``e_dry`` in (0, 1]; one rebound criterion: ``h_min``
+    in (0, 1) (roughness, Eq. 6.2), ``Pg`` > 0 (glass transition, Eq. 6.7: contact where
+    v / h**2 >= Pg inside the film; Pg <= 1 means contact at once, where the 1-2 films touch at
+    t = 0) or ``c_e`` > 0 (elastohydrodynamic, Eq. 6.3), or several with ``rebound="largest"``
+    (the largest critical gap applies, §6.3); ``hf23`` > 0 the combined 2-3 film; ``d23`` >= 0 the
+    air gap and ``h23_0`` > 0 the initial 2-3 gap (default d23 + hf23, Eq. 2.5d), which must
+    exceed h_min unless ``doublet`` (the glued 2-3 pair of §6.4).
     """
 
     St: float
@@ -60,41 +145,21 @@ class Collision:
     h23_0: float | None = None
     doublet: bool = False
     rebound: str = "single"
-    criterion: Rebound = field(init=False, repr=False, compare=False)
 
     def __post_init__(self):
-        St = _finite("St", self.St)
-        _check("St", St, St > 0, "> 0")
-        e = _finite("e_dry", self.e_dry)
-        _check("e_dry", e, 0 < e <= 1, "in (0, 1]")
-        given = {k: getattr(self, k) for k in ("h_min", "Pg", "c_e") if getattr(self, k) is not None}
-        if self.rebound not in ("single", "largest"):
-            raise ValueError(f"rebound = {self.rebound!r} is out of range: rebound must be 'single' or 'largest'")
-        if not given:
-            raise ValueError("h_min/Pg: give a rebound criterion: h_min in (0, 1), or Pg > 0 (or c_e > 0)")
-        if len(given) > 1 and self.rebound != "largest":
-            raise ValueError(f"h_min/Pg: give only one of {sorted(given)}, or rebound='largest' to "
-                             "apply the largest critical gap of §6.3")
-        vals = {}
-        for k, v in given.items():
-            v = _finite(k, v)
-            if k == "h_min":
-                _check(k, v, 0 < v < 1, "in (0, 1)")
-            else:
-                _check(k, v, v > 0, "> 0")
-            vals[k] = v
-        hf23 = _finite("hf23", self.hf23)
-        _check("hf23", hf23, hf23 > 0, "> 0")
-        d23 = _finite("d23", self.d23)
-        _check("d23", d23, d23 >= 0, ">= 0")
-        h23_0 = d23 + hf23 if self.h23_0 is None else _finite("h23_0", self.h23_0)
-        _check("h23_0", h23_0, h23_0 > 0, "> 0")
-        crit = Rebound(**vals)
-        if "h_min" in vals and h23_0 <= vals["h_min"] and not self.doublet:
-            raise ValueError(f"h23_0 = {h23_0!r} is out of range: h23_0 must be > h_min = {vals['h_min']!r}")
-        for k, v in dict(St=St, e_dry=e, hf23=hf23, d23=d23, h23_0=h23_0, doublet=bool(self.doublet), **vals).items():
+        values = {k: number(k, getattr(self, k)) for k in ("St", "e_dry", "hf23", "d23")}
+        for k in CRITERIA + ("h23_0",):
+            v = getattr(self, k)
+            if v is not None:
+                values[k] = number(k, v)
+                check(k, v, not math.isnan(values[k]), "a number (None: not given)")
+        doublet = flag("doublet", self.doublet)
+        arr = {k: np.array([values.get(k, np.nan)]) for k in ("St", "e_dry", "hf23", "d23", "h23_0") + CRITERIA}
+        h23_0 = check_collisions(**arr, doublet=np.array([doublet]), rebound=self.rebound, points=False)
+        values["h23_0"] = float(h23_0[0])
+        for k, v in values.items():
             object.__setattr__(self, k, v)
-        object.__setattr__(self, "criterion", crit)
+        object.__setattr__(self, "doublet", doublet)
 
 
 @dataclass(frozen=True)
@@ -126,18 +191,18 @@ class Physical:
 
     def __post_init__(self):
         for k in ("radius", "viscosity", "h12_0", "v1_0"):
-            v = _finite(k, getattr(self, k))
-            _check(k, v, v > 0, "> 0 (SI units)")
+            v = finite(k, getattr(self, k))
+            check(k, v, v > 0, "> 0 (SI units)")
         if (self.mass is None) == (self.density is None):
             raise ValueError("mass/density: give exactly one of mass (kg, one sphere) or density (kg/m3)")
         for k in ("mass", "density", "hf23", "h23_0", "E", "p_gt", "h_b"):
             v = getattr(self, k)
             if v is not None:
-                _check(k, v, _finite(k, v) > 0, "> 0 (SI units)")
+                check(k, v, finite(k, v) > 0, "> 0 (SI units)")
         if (self.E is None) != (self.nu is None):
             raise ValueError("E/nu: give both Young's modulus E and Poisson ratio nu, or neither")
         if self.nu is not None:
-            _check("nu", self.nu, -1 < self.nu < 0.5, "in (-1, 0.5)")
+            check("nu", self.nu, -1 < self.nu < 0.5, "in (-1, 0.5)")
         if self.E is None and self.p_gt is None and self.h_b is None:
             raise ValueError("h_b/p_gt/E: give at least one rebound criterion (roughness h_b, "
                              "glass-transition pressure p_gt, or E and nu)")

@@ -153,7 +153,7 @@ def draw(df, cfg, path, caption):
      "glass": glass}[cfg["kind"]](df, cfg, path, caption)
 
 
-MARK = {"RK2 (paper)": "s", "RK4 fixed": "D", "DOP54": "o", "batched DOP54": "*", "RK45": "^",
+MARK = {"RK2 (paper)": "s", "RK4 fixed": "D", "DOP54": "o", "DOP54, 1-D integrated": "*", "RK45": "^",
         "DOP853": "v", "LSODA": "P", "Radau": "X"}
 
 

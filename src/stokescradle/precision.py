@@ -11,13 +11,15 @@ Scenes, each with an independent reference:
 For 2, 3 and 5 the reference is this project's integrator at rtol 1e-12, and the table records
 how far scipy's DOP853 at rtol 1e-12 (driving the same events) is from it.
 
-Methods: the paper's fixed-step midpoint rule and fixed-step RK4 (several steps; contact applied at
-the first step past the criterion, outcome read at a final time), scipy's RK45, DOP853, LSODA and
-Radau steppers with the same exact event location, and this project's compiled DOP54, called once
-per point (``simulate``) and over a batch of 64 identical points (``simulate_many``, "batched";
-several tolerances).  Errors: relative error of e12 and e23 (absolute where the reference is 0),
-absolute error of the first 1-2 contact and of the first separation, and whether the outcome is
-right.  Cost: median wall time of ``repeats`` runs in this process, and right-hand-side evaluations.
+Methods: the paper's fixed-step midpoint rule and fixed-step RK4 on the 4-D system (several steps;
+contact applied at the first step past the criterion, outcome read at a final time); this
+project's machine with its phase models (DOP54 for the coupled phases, the 1-D phases exact), the
+same with the 1-D phases integrated too ("DOP54, 1-D integrated"), and scipy's RK45, DOP853,
+LSODA and Radau integrating every phase with a film (``pairs="integrate"``, the same events and
+bookkeeping; several tolerances).  Errors: relative error of e12 and e23 (absolute where the
+reference is 0), absolute error of the first 1-2 contact and of the first separation, and whether
+the outcome is right.  Cost: median wall time of ``repeats`` runs in this process, and
+right-hand-side evaluations.
 """
 from __future__ import annotations
 
@@ -28,7 +30,6 @@ import numpy as np
 import pandas as pd
 
 from . import pairwise as pw
-from .batch import simulate_many
 from .outcome import simulate
 from .params import Collision
 from .rk2 import simulate_rk2
@@ -42,9 +43,13 @@ SCENES = {
     "small_gap": dict(St=20.0, h_min=0.005, e_dry=1.0),
 }
 FIXED_STEPS = (0.02, 0.01, 0.005, 0.002, 0.001)
-TOLERANCES = {"DOP54": (1e-4, 1e-6, 1e-8, 1e-10, 1e-12), "batched DOP54": (1e-4, 1e-6, 1e-8, 1e-10),
-              "RK45": (1e-4, 1e-6, 1e-8, 1e-10), "DOP853": (1e-4, 1e-6, 1e-8, 1e-10),
-              "LSODA": (1e-4, 1e-6, 1e-8), "Radau": (1e-4, 1e-6, 1e-8)}
+#: label: (method, 1-D phases, tolerances)
+METHODS = {"DOP54": ("DOP54", "exact", (1e-4, 1e-6, 1e-8, 1e-10, 1e-12)),
+           "DOP54, 1-D integrated": ("DOP54", "integrate", (1e-4, 1e-6, 1e-8, 1e-10, 1e-12)),
+           "RK45": ("RK45", "integrate", (1e-4, 1e-6, 1e-8, 1e-10)),
+           "DOP853": ("DOP853", "integrate", (1e-4, 1e-6, 1e-8, 1e-10)),
+           "LSODA": ("LSODA", "integrate", (1e-4, 1e-6, 1e-8)),
+           "Radau": ("Radau", "integrate", (1e-4, 1e-6, 1e-8))}
 
 
 def _first_sep(events):
@@ -103,20 +108,12 @@ def work_precision(scenes=tuple(SCENES), repeats=3, batch=64, T=None):
                 rows.append(dict(scene=name, method=label, setting=dt, wall=wall,
                                  nfev=(2 if scheme == "midpoint" else 4) * round(T_end / dt),
                                  **_errors(ref, r.outcome, e12, r.e23, r.first("12", "contact"), _first_sep(r.events))))
-        for method, tols in TOLERANCES.items():
+        for label, (method, pairs, tols) in METHODS.items():
             for tol in tols:
-                if method == "batched DOP54":
-                    df, wall = _timed(lambda: simulate_many(**{k: np.full(batch, v) for k, v in sc.items()},
-                                                            rtol=tol, atol=tol / 100), repeats)
-                    row = df.iloc[0]
-                    e12 = row.e12_s if isolated else row.e12
-                    rows.append(dict(scene=name, method=method, setting=tol, wall=wall / batch, nfev=math.nan,
-                                     **_errors(ref, row.outcome, e12, row.e23, math.nan, math.nan)))
-                    continue
-                r, wall = _timed(lambda: simulate(**sc, rtol=tol, atol=tol / 100, method=method, record=False,
-                                                  t_max=T_end if isolated else 1e6), repeats)
+                r, wall = _timed(lambda: simulate(**sc, rtol=tol, atol=tol / 100, method=method, pairs=pairs,
+                                                  record=False), repeats)
                 e12 = r.e12_s if isolated else r.e12
-                rows.append(dict(scene=name, method=method, setting=tol, wall=wall, nfev=r.nfev,
+                rows.append(dict(scene=name, method=label, setting=tol, wall=wall, nfev=r.nfev,
                                  **_errors(ref, r.outcome, e12, r.e23, r.first("12", "contact"), _first_sep(r.events))))
         for row in rows:
             if row["scene"] == name:
@@ -150,7 +147,8 @@ def stability(grids=tuple(STABILITY_GRIDS), T=25.0, steps=(0.02, 0.01, 0.005, 0.
                                       [_first_sep(r.events) for r in rs]))
         for method, tols in (("DOP54", (1e-4, 1e-6, 1e-8)), ("RK45", (1e-4, 1e-6, 1e-8))):
             for tol in tols:
-                rs = [simulate(**p, rtol=tol, atol=tol / 100, method=method, record=False) for p in pts]
+                rs = [simulate(**p, rtol=tol, atol=tol / 100, method=method, record=False,
+                               pairs="exact" if method == "DOP54" else "integrate") for p in pts]
                 rows.append(_stab_row(gname, method, tol, refs, [r.outcome for r in rs], [False] * len(rs),
                                       [False] * len(rs), [_first_sep(r.events) for r in rs]))
     return pd.DataFrame(rows)

@@ -1,14 +1,14 @@
 """The paper's own method (§4): fixed-step second-order Runge-Kutta, kept to explain its numbers.
 
-Explicit midpoint rule (or, for comparison, classical RK4) on (2.4), (4.1) with step ``dt``; a
-pair whose gap is at or below its contact gap after a step while closing collides by (4.3) at
-that step (the event is not located within the step); the run stops at a fixed final time ``T``
-and the outcome is read from the final state: a pair is separated if its gap is beyond its film
-("both pairs separate beyond their liquid layers", §4), with the prefix ``FS/`` if both gaps were
-beyond their films at some step after the first contact and the final state is not FS.
-Films and forces are those of :mod:`stokescradle.machine` (the same compiled right-hand side);
-only the numerics differ.  Compiled too: the paper check and its (dt, T) scan run it thousands of
-times at 10^4 steps each.
+Explicit midpoint rule (or, for comparison, classical RK4) on the 4-D system (2.4), (4.1), with
+the glued doublet of §6.4 moving as one body, and step ``dt``; a pair whose gap is at or below
+its contact gap after a step while closing collides by (4.3) at that step (the event is not
+located within the step); the run stops at a fixed final time ``T`` and the outcome is read from
+the final state: a pair is separated if its gap is beyond its film ("both pairs separate beyond
+their liquid layers", §4), with the prefix ``FS/`` if both gaps were beyond their films at some
+step after the first contact and the final state is not FS.  Force law and criteria are those of
+:mod:`stokescradle.kinematics`; only the numerics differ.  Compiled: the paper check and its
+(dt, T) scan run it thousands of times at 10^4 steps each.
 """
 from __future__ import annotations
 
@@ -17,10 +17,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .batch import machine_params
-from .machine import CONTACT, KINDS, SEPARATE, TOUCH, _put_event, deriv, film, h_crit, jit
-from .outcome import LABELS
+from .jit import jit
+from .kinematics import CONTACT, KINDS, SEPARATE, TOUCH, Params, f, film, h_crit
+from .outcome import PAIRS, label, machine_params
 from .params import Collision
+from .phases.record import put_row
+from .validate import check, choice, positive
 
 
 @dataclass(frozen=True)
@@ -45,44 +47,61 @@ _SCHEMES = {  # explicit Runge-Kutta tableaux (a, b) of the fixed-step methods, 
 
 
 @jit
-def _run(P, h23_0, doublet, dt, n, A, b):
-    e = P[1]
-    y = (1.0, h23_0, 1.0, 0.0)
-    glued = 1 if doublet else -1
-    ev = np.empty((16, 3))
-    n_ev = 0
-    inside = np.array([True, h23_0 < film(P, 1)])
-    yi, y1, h, v = np.empty(4), np.empty(4), np.empty(2), np.empty(2)
-    contacted = full_sep = False
-    n_clamped, penetration = 0, 0.0
-    s = b.size
-    ks = np.empty((s, 4))
-    for i in range(1, n + 1):
-        t = i * dt
-        for r in range(s):
-            for m in range(4):
-                acc = 0.0
-                for j in range(r):
-                    acc += A[r, j] * ks[j, m]
-                yi[m] = y[m] + dt * acc
-            if yi[0] <= 0.0 or yi[1] <= 0.0:
-                n_clamped += 1
-                yi[0], yi[1] = max(yi[0], 1e-12), max(yi[1], 1e-12)
-            k = deriv(P, glued, (yi[0], yi[1], yi[2], yi[3]))
-            ks[r, 0], ks[r, 1], ks[r, 2], ks[r, 3] = k
+def deriv(P, glued, y):
+    """(2.4), (4.1) for y = (h12, h23, v12, v23); with pair ``glued`` held shut the other pair
+    moves against the doublet, (4/3) St dv/dt = -v f (§6.4)."""
+    if glued < 0:
+        a, b = y[2] * f(y[0], 1.0), y[3] * f(y[1], P.hf23)
+        return (-y[2], -y[3], (-a + 0.5 * b) / P.St, (-b + 0.5 * a) / P.St)
+    if glued == 1:
+        return (-y[2], 0.0, -0.75 * y[2] * f(y[0], 1.0) / P.St, 0.0)
+    return (0.0, -y[3], 0.0, -0.75 * y[3] * f(y[1], P.hf23) / P.St)
+
+
+@jit
+def _step(P, glued, y, dt, A, b, ks, yi):
+    """One fixed step; returns (y, number of stages at which a gap was at or below zero)."""
+    clamped = 0
+    for r in range(b.size):
         for m in range(4):
             acc = 0.0
-            for j in range(s):
-                acc += b[j] * ks[j, m]
-            y1[m] = y[m] + dt * acc
-        if y1[0] <= 0.0 or y1[1] <= 0.0:
-            n_clamped += 1
+            for j in range(r):
+                acc += A[r, j] * ks[j, m]
+            yi[m] = y[m] + dt * acc
+        if yi[0] <= 0.0 or yi[1] <= 0.0:
+            clamped += 1
+            yi[0], yi[1] = max(yi[0], 1e-12), max(yi[1], 1e-12)
+        k = deriv(P, glued, (yi[0], yi[1], yi[2], yi[3]))
+        ks[r, 0], ks[r, 1], ks[r, 2], ks[r, 3] = k
+    out = np.empty(4)
+    for m in range(4):
+        acc = 0.0
+        for j in range(b.size):
+            acc += b[j] * ks[j, m]
+        out[m] = y[m] + dt * acc
+    return (out[0], out[1], out[2], out[3]), clamped
+
+
+@jit
+def _run(P, h23_0, doublet, dt, n, A, b, ev):
+    e = P.e_dry
+    y = (1.0, h23_0, 1.0, 0.0)
+    glued = 1 if doublet else -1
+    n_ev = np.int64(0)
+    inside = np.array([True, h23_0 < film(P, 1)])
+    h, v = np.empty(2), np.empty(2)
+    ks, yi = np.empty((b.size, 4)), np.empty(4)
+    contacted = full_sep = False
+    n_clamped, penetration = 0, 0.0
+    for i in range(1, n + 1):
+        t = i * dt
+        y1, c = _step(P, glued, y, dt, A, b, ks, yi)
+        n_clamped += c + (1 if y1[0] <= 0.0 or y1[1] <= 0.0 else 0)
         h[0], h[1], v[0], v[1] = max(y1[0], 1e-12), max(y1[1], 1e-12), y1[2], y1[3]
         for p in range(2):
             now = h[p] < film(P, p)
             if now != inside[p]:
-                ev = _put_event(ev, n_ev, t, p, TOUCH if now else SEPARATE)
-                n_ev += 1
+                n_ev = put_row(ev, n_ev, t, float(p), float(TOUCH if now else SEPARATE))
                 inside[p] = now
         full_sep = full_sep or (contacted and not inside[0] and not inside[1])
         for p in range(2):
@@ -91,27 +110,30 @@ def _run(P, h23_0, doublet, dt, n, A, b):
                 if glued != p:
                     penetration = max(penetration, 1.0 - h[p] / h_crit(P, v[p]))
                 v[p], v[q] = -e * v[p], v[q] + 0.5 * (1.0 + e) * v[p]          # (4.3)
-                ev = _put_event(ev, n_ev, t, p, CONTACT)
-                n_ev += 1
+                n_ev = put_row(ev, n_ev, t, float(p), float(CONTACT))
                 contacted = True
                 if glued == q:         # the doublet: (4.3) twice, Eq. (6.5)
                     v[q], v[p] = -e * v[q], v[p] + 0.5 * (1.0 + e) * v[q]
-                    ev = _put_event(ev, n_ev, t, q, CONTACT)
-                    n_ev += 1
+                    n_ev = put_row(ev, n_ev, t, float(q), float(CONTACT))
                 glued = -1
         y = (h[0], h[1], v[0], v[1])
-    return y, full_sep, n_clamped, penetration, ev[:n_ev].copy()
+    return y, full_sep, n_clamped, penetration, n_ev
 
 
 def simulate_rk2(c: Collision, dt=0.01, T=20.0, scheme="midpoint") -> RK2Result:
     """Fixed steps ``dt`` to ``T`` with the explicit midpoint rule (the paper) or ``rk4``."""
-    A, b = _SCHEMES[scheme]
-    y, full_sep, n_clamped, penetration, ev = _run(machine_params(c), float(c.h23_0), bool(c.doublet),
-                                                   float(dt), int(round(T / dt)), A, b)
+    dt, T = positive("dt", dt), positive("T", T)
+    check("dt", dt, dt <= T, f"<= T = {T!r}")
+    A, b = _SCHEMES[choice("scheme", scheme, tuple(_SCHEMES))]
+    P = Params(*machine_params(c))
+    ev = np.empty((4096, 3))
+    while True:
+        y, full_sep, n_clamped, penetration, n_ev = _run(P, float(c.h23_0), bool(c.doublet), float(dt),
+                                                         int(round(T / dt)), A, b, ev)
+        if n_ev <= ev.shape[0]:
+            break
+        ev = np.empty((n_ev, 3))
     sep = (y[0] >= 1.0, y[1] >= c.hf23)
-    outcome = LABELS[sep]
-    if full_sep and outcome != "FS":
-        outcome = "FS/" + outcome
-    events = tuple((float(t), ("12", "23")[int(p)], KINDS[int(k)]) for t, p, k in ev)
-    return RK2Result(outcome, abs(y[2]) if sep[0] else 0.0, abs(y[3]) if sep[1] else 0.0, events,
-                     int(n_clamped), float(penetration), tuple(float(x) for x in y))
+    events = tuple((float(t), PAIRS[int(p)], KINDS[int(k)]) for t, p, k in ev[:n_ev])
+    return RK2Result(label(True, *sep, full_sep), abs(y[2]) if sep[0] else 0.0, abs(y[3]) if sep[1] else 0.0,
+                     events, int(n_clamped), float(penetration), tuple(float(x) for x in y))

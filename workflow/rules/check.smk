@@ -12,6 +12,7 @@ rule paper_check_part:
     input:
         script="workflow/scripts/paper_check_part.py",
         numbers="config/paper_numbers.yaml",
+        compiled=rules.compile.output[0],
         package=package_sources("check"),
     output:
         temp("figures/paper_check/part{k}.json"),
@@ -55,6 +56,7 @@ rule paper_method_scan:
     input:
         script="workflow/scripts/paper_method_scan.py",
         numbers="config/paper_numbers.yaml",
+        compiled=rules.compile.output[0],
         package=package_sources("check"),
     output:
         "figures/paper_method_scan/dt{dt}.csv",

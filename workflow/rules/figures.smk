@@ -11,6 +11,7 @@ def figure_rule(fig):
         name: fig
         input:
             script="workflow/scripts/figure.py",
+            compiled=rules.compile.output[0],
             package=package_sources("io"),
             parts=[f"figures/chunks/{fig}/{k}.csv" for k in range(n_chunks(fig))] if n_chunks(fig) > 1 else [],
         output:
@@ -36,6 +37,7 @@ def figure_rule(fig):
 rule map_chunk:
     input:
         script="workflow/scripts/map_chunk.py",
+        compiled=rules.compile.output[0],
         package=package_sources("io"),
     output:
         temp("figures/chunks/{fig}/{k}.csv"),

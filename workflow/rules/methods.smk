@@ -3,6 +3,7 @@
 rule methods_study:
     input:
         script="workflow/scripts/methods.py",
+        compiled=rules.compile.output[0],
         package=sorted(set(package_sources("precision") + package_sources("plotting"))),
     output:
         csv="figures/{study}.csv",

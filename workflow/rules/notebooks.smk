@@ -7,6 +7,7 @@ rule notebook:
     input:
         script="workflow/scripts/render_notebook.py",
         notebook="workflow/notebooks/{name}.py",
+        compiled=rules.compile.output[0],
         package=sorted(set(package_sources("batch") + package_sources("io"))),
         tables=expand("figures/{fig}.csv", fig=FIGS),
     output:

@@ -1,0 +1,142 @@
+"""Events located on a step's interpolant, as scipy's solve_ivp locates them, made exact at edges.
+
+An event is a compiled callable of the state, ``fun(evargs, k, y)``: event ``k`` at y; along a
+step it is evaluated on the interpolant y(t0 + s h) (:mod:`.dense`).  ``armed[k]`` is its
+crossing direction plus 2 (1: positive to negative, 3: negative to positive, 2: either, 0: off)
+plus 10 (i + 1) if the event is component i of the state less a constant: such an event cannot
+change sign within a step when its value at the start exceeds |h| (|Q_i1| + ... + |Q_i4|), the
+interpolant's largest possible excursion, and is then not sampled.
+``events_for(fun)`` compiles, for one such function:
+
+* ``start_signs``: the sign of each event just after a phase starts; an event that is zero there
+  takes its sign from the direction of the flow (a pair that has just bounced off its contact
+  gap), and fires at once if that is its crossing direction;
+* ``first_crossing``: every enabled event sampled at ``N_SAMPLES`` points of an accepted step, the
+  first crossing bracketed and refined by Brent's method to ``XTOL`` of the step; a return to zero
+  within one sampling interval after a zero start (a bounce of any height) is found by a
+  geometric search towards it;
+* ``update_signs``: the signs at the end of an accepted step with no crossing.
+"""
+import numpy as np
+
+from ..jit import jit
+from .dense import evaluate
+from .roots import EPS, brentq_for
+
+N_SAMPLES = 8
+XTOL = 1e-14
+
+
+@jit
+def _sign(x):
+    return 1.0 if x > 0.0 else (-1.0 if x < 0.0 else 0.0)
+
+
+@jit
+def _direction(code):
+    return code % 10 - 2
+
+
+@jit
+def _excursion(h, Q, code):
+    """The largest change of an affine event's component along the step (inf if not affine)."""
+    i = code // 10 - 1
+    if i < 0:
+        return np.inf
+    q = Q[0] if i == 0 else Q[1]
+    return abs(h) * (abs(q[0]) + abs(q[1]) + abs(q[2]) + abs(q[3]))
+
+
+@jit
+def crossed(left, right, direction):
+    """Whether the signs ``left`` -> ``right`` are a crossing in ``direction``."""
+    if direction > 0:
+        return left < 0 and right > 0
+    if direction < 0:
+        return left > 0 and right < 0
+    return left * right < 0
+
+
+def events_for(fun):
+    """(start_signs, first_crossing, update_signs) compiled for the event function ``fun``."""
+
+    @jit
+    def on_step(args, s):
+        evargs, k, y0, h, Q = args
+        return fun(evargs, k, evaluate(y0, h, Q, s))
+
+    brentq = brentq_for(on_step)
+
+    @jit
+    def start_signs(evargs, y, fy, armed, signs):
+        d = 1e-7 / (1.0 + max(abs(fy[0]), abs(fy[1])))
+        ahead = (y[0] + d * fy[0], y[1] + d * fy[1])
+        behind = (y[0] - d * fy[0], y[1] - d * fy[1])
+        scale = 1.0 + max(abs(y[0]), abs(y[1]))
+        fire = -1
+        for k in range(signs.size):
+            if armed[k] == 0:
+                continue
+            v = fun(evargs, k, y)
+            signs[k] = _sign(v)
+            if abs(v) <= 1e-13 * scale:
+                signs[k] = _sign(fun(evargs, k, ahead) - fun(evargs, k, behind))
+                d_k = _direction(armed[k])
+                if fire < 0 and d_k != 0 and signs[k] == d_k:
+                    fire = k
+        return fire
+
+    @jit
+    def locate(args, s_a, s_b, left):
+        if _sign(on_step(args, s_a)) != left:
+            s = s_b
+            while True:
+                s = s_a + 0.5 * (s - s_a)
+                if s - s_a < 1e-15:
+                    return s_a
+                if _sign(on_step(args, s)) == left:
+                    s_a = s
+                    break
+        return brentq(args, s_a, s_b, XTOL, 4.0 * EPS)
+
+    @jit
+    def first_crossing(evargs, y0, h, Q, armed, signs, left, s_left):
+        """``left``, ``s_left`` (4): scratch for the last nonzero sign of each event and where."""
+        hit, s_hit = -1, np.inf
+        quiet = True
+        for k in range(signs.size):
+            left[k], s_left[k] = signs[k], 0.0
+            if armed[k] == 0 or abs(fun(evargs, k, y0)) > _excursion(h, Q, armed[k]):
+                s_left[k] = -1.0                   # off, or cannot change sign in this step
+            else:
+                quiet = False
+        if quiet:
+            return hit, s_hit
+        for j in range(1, N_SAMPLES + 1):
+            if (j - 1) / N_SAMPLES >= s_hit:      # no earlier crossing can follow
+                break
+            s = j / N_SAMPLES
+            y = evaluate(y0, h, Q, s)
+            for k in range(signs.size):
+                if s_left[k] < 0.0:
+                    continue
+                right = _sign(fun(evargs, k, y))
+                if crossed(left[k], right, _direction(armed[k])):
+                    s_root = locate((evargs, k, y0, h, Q), s_left[k], s, left[k])
+                    if s_root < s_hit:
+                        hit, s_hit = k, s_root
+                    s_left[k] = -1.0               # this event has crossed: look no further
+                elif right != 0.0:
+                    left[k], s_left[k] = right, s
+        return hit, s_hit
+
+    @jit
+    def update_signs(evargs, y, armed, signs):
+        """Signs at the end y of an accepted step with no crossing (a zero keeps the old sign)."""
+        for k in range(signs.size):
+            if armed[k] != 0:
+                r = _sign(fun(evargs, k, y))
+                if r != 0.0:
+                    signs[k] = r
+
+    return start_signs, first_crossing, update_signs

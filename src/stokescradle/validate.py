@@ -1,0 +1,54 @@
+"""Checks of arguments at the package's boundary; each error names the parameter, its value and
+its allowed range (ValueError), or says that it has the wrong type (TypeError)."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+
+def check(name: str, value, ok: bool, allowed: str):
+    if not ok:
+        raise ValueError(f"{name} = {value!r} is out of range: {name} must be {allowed}")
+
+
+def number(name, value) -> float:
+    """``value`` as a float; booleans and non-numbers are refused by name."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise TypeError(f"{name} = {value!r} is not a number")
+    return float(value)
+
+
+def finite(name, value) -> float:
+    value = number(name, value)
+    check(name, value, math.isfinite(value), "finite")
+    return value
+
+
+def positive(name, value, allow_inf=False) -> float:
+    value = number(name, value)
+    check(name, value, value > 0 and (allow_inf or math.isfinite(value)),
+          "> 0" + ("" if allow_inf else " and finite"))
+    return value
+
+
+def count(name, value) -> int:
+    """A whole number >= 1 (an integral float is accepted)."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer, float, np.floating)) \
+            or not math.isfinite(float(value)) or not float(value).is_integer():
+        raise TypeError(f"{name} = {value!r} is not a whole number")
+    check(name, value, value >= 1, ">= 1")
+    return int(value)
+
+
+def flag(name, value) -> bool:
+    if not isinstance(value, (bool, np.bool_)):
+        raise TypeError(f"{name} = {value!r} is not a boolean (True or False)")
+    return bool(value)
+
+
+def choice(name, value, allowed):
+    if not isinstance(value, str) or value not in allowed:
+        raise ValueError(f"{name} = {value!r} is out of range: {name} must be one of "
+                         + ", ".join(repr(a) for a in allowed))
+    return value

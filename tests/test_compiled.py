@@ -1,0 +1,32 @@
+"""The compiled machine: cacheable, compiled once per signature, and compiled only once."""
+import json
+import os
+import subprocess
+import sys
+
+PROBE = r"""
+import json, sys, warnings
+warnings.simplefilter("error")
+from numba.core.registry import CPUDispatcher
+from stokescradle import simulate
+simulate(St=8.0, h_min=0.05)
+counts = {}
+for name, mod in list(sys.modules.items()):
+    if name.startswith("stokescradle"):
+        for k, v in vars(mod).items():
+            if isinstance(v, CPUDispatcher) and v.signatures:
+                counts[f"{name}.{k}"] = len(v.signatures)
+print(json.dumps(counts))
+"""
+
+
+def test_compiles_once_with_one_line_then_loads_from_the_cache(tmp_path):
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path))
+    first = subprocess.run([sys.executable, "-c", PROBE], env=env, capture_output=True, text=True, timeout=300)
+    assert first.returncode == 0, first.stderr[-2000:]          # no warning (e.g. "cannot cache")
+    lines = [ln for ln in first.stderr.splitlines() if ln.strip()]
+    assert lines == ["stokescradle: compiling the solver (once; later runs load it from the cache) ..."]
+    counts = json.loads(first.stdout)
+    assert counts and max(counts.values()) == 1, {k: n for k, n in counts.items() if n > 1}
+    again = subprocess.run([sys.executable, "-c", PROBE], env=env, capture_output=True, text=True, timeout=300)
+    assert again.returncode == 0 and again.stderr.strip() == ""    # loaded, not compiled
