@@ -118,14 +118,24 @@ figures:
     curves: [{preset: fig18-chrome, h23_0_um: 10.0, label: "h23_0 = 10 um"},
              {preset: fig18-chrome, h23_0_um: 20.0, label: "h23_0 = 20 um"}]
 
-notebooks: {cell_timeout: 60, timeout: 120}   # seconds per cell and per notebook when executed
+notebooks:                             # literate notebooks, executed and rendered to offline HTML
+  cell_timeout: 60                     # seconds per cell
+  timeout: 180                         # seconds per notebook
+  parts:                               # title (report caption) and how many figures each shows, at least
+    01_formulation: {title: "The formulation (§2, §4): force law, dimensionless groups, the invariants and the energy behind the certificates", figures: 2}
+    02_simultaneous: {title: "Simultaneous collisions (§5.1, figures 3-8): the outcomes, and why a thicker 2-3 film gives RNC", figures: 5}
+    03_pairwise: {title: "Pairwise closed forms (§5.2, figures 9-12): each formula against the solver, the misprints and their derivations", figures: 4}
+    04_maps: {title: "Sequential collisions and maps (§5.3-5.4, figures 13-15): the window (5.19), FS/ outcomes, drift-back", figures: 3}
+    05_rebound_criteria: {title: "Rebound criteria and the experiments (§6, figures 16-18): h_e, h_g, the glass criterion, the doublet", figures: 3}
+    06_speed_accuracy: {title: "Speed against accuracy: the work-precision and stability charts, read for a user choosing a method", figures: 2}
+    07_paper_check: {title: "The paper check: every quoted number against the converged one and the paper's RK2, with the evidence", figures: 1}
 
 methods:                               # the speed-against-accuracy and stability studies
   repeats: 3                           # wall time: median of this many runs, in one process
   work_precision:
     caption: "Work-precision: wall time per trajectory against the relative error of e12, e23, five scenes (isolated, fig 3 St 8, fig 13 St 10, St = St_s(1 + 1e-3), h_min = 0.005); red rings: wrong outcome."
   stability:
-    caption: "Stability: fraction of misclassified outcomes against step or tolerance, and failure kinds, on reduced figure 14 and figure 8 grids."          # seconds per cell when the workflow executes a notebook
+    caption: "Stability: for the fixed-step RK2 (the paper's) and RK4, the fraction of points of reduced figure 14 and figure 8 grids with each failure kind, by step size; the adaptive methods' record in the note."
 
 # the step sizes and final times searched for the pair that best explains the paper's numbers
 paper_method_scan: {dt: [0.001, 0.0025, 0.005, 0.01], T: [10.0, 20.0, 40.0]}

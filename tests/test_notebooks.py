@@ -1,8 +1,13 @@
-"""The notebooks call the package; they never re-implement it."""
+"""The notebooks call the package; they never re-implement it.  The rendering pipeline
+(:mod:`stokescradle.render`) is tested here on a small notebook; the workflow's notebook rule
+runs the same checks on every real notebook after executing it (and so does CI)."""
 import ast
 import pathlib
 
 import pytest
+import yaml
+
+from stokescradle.render import problems, tex_to_mathml, typed_values
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 NOTEBOOKS = sorted((ROOT / "workflow/notebooks").glob("*.py"))
@@ -14,8 +19,18 @@ def _defined(path):
     return {n.name for n in ast.walk(tree) if isinstance(n, (ast.FunctionDef, ast.ClassDef))}
 
 
-def test_there_is_a_notebook_per_part_of_the_paper():
-    assert len(NOTEBOOKS) == 6
+def test_there_is_a_notebook_per_part_of_the_paper_and_each_is_configured():
+    assert len(NOTEBOOKS) == 7
+    parts = yaml.safe_load((ROOT / "config/config.yaml").read_text())["notebooks"]["parts"]
+    assert sorted(parts) == [p.stem for p in NOTEBOOKS]
+    assert all(parts[p.stem]["figures"] >= 1 for p in NOTEBOOKS)
+
+
+@pytest.mark.parametrize("nb", NOTEBOOKS, ids=lambda p: p.stem)
+def test_notebook_draws_with_the_package_and_sets_no_backend(nb):
+    text = nb.read_text()
+    assert "matplotlib.use" not in text and "pyplot" not in text
+    assert "stokescradle.plotting" in text
 
 
 @pytest.mark.parametrize("nb", NOTEBOOKS, ids=lambda p: p.stem)
@@ -31,3 +46,47 @@ def test_notebook_defines_nothing_the_package_provides(nb):
 def test_notebook_is_py_percent_with_markdown_and_equations(nb):
     text = nb.read_text()
     assert text.startswith("# %% [markdown]") and "$$" in text and "# %%\n" in text
+
+
+def test_math_becomes_mathml_with_equation_numbers_and_code_is_left_alone():
+    out = tex_to_mathml("a $x_1$ and\n$$\\frac{a}{b} \\tag{5.3}$$\nand `$not math$` and $y\nover lines$")
+    assert out.count("<math") == 3 and "(5.3)" in out and "`$not math$`" in out
+    assert "\\frac" not in out and "\\tag" not in out
+
+
+@pytest.mark.parametrize("html, found", [
+    ("<p>$x$ raw</p>", "raw TeX"),
+    ("<p>\\hat h</p>", "raw TeX"),
+    ('<script src="https://cdn.example/mathjax.js"></script>', "a script loaded"),
+    ('<div data-mime-type="application/vnd.jupyter.stderr">warning</div>', "error or warning"),
+    ("<pre>&lt;Figure at 0x7f3a2b1c0d90&gt;</pre>", "object address"),
+])
+def test_problems_names_what_is_wrong(html, found):
+    assert any(found in p for p in problems(html, 0))
+
+
+def test_problems_counts_embedded_images_against_the_figures_discussed():
+    img = '<img alt="x" src="data:image/png;base64,AAAA">'
+    assert problems(img * 2, 2) == []
+    assert "1 embedded images for 2 figures" in problems(img, 2)[0]
+
+
+def test_typed_values_finds_a_converged_number_in_prose_but_not_a_longer_one():
+    assert typed_values("the boundary is 4.7554 here", [4.7553978]) == ["4.7554"]
+    assert typed_values("see 14.75540 or 4.75541", [4.7553978]) == []
+    assert typed_values("St = 3", [3.0]) == []          # integers are not values of the build
+
+
+def test_a_rendered_notebook_is_offline_deterministic_and_has_its_figure(tmp_path):
+    from stokescradle.render import execute, to_html
+
+    src = tmp_path / "tiny.py"
+    src.write_text('# %% [markdown]\n# # Tiny\n#\n# $$St\\,\\frac{dv}{dh} = f(h) \\tag{5.3}$$ and $\\hat h$.\n\n'
+                   '# %%\nfrom IPython.display import Markdown\nfrom stokescradle.plotting import Drawing\n'
+                   'fig = Drawing(figsize=(2, 2))\nfig.subplots().plot([0, 1], [1, 0])\nfig\n\n'
+                   '# %%\nMarkdown(f"computed: ${1 + 1}$")\n')
+    first = to_html(execute(src, 60, cwd=str(tmp_path)))
+    second = to_html(execute(src, 60, cwd=str(tmp_path)))
+    assert first == second
+    assert problems(first, 1) == []
+    assert first.count("<math") == 3 and "(5.3)" in first

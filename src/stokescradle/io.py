@@ -11,7 +11,7 @@ from . import __version__
 import pandas as pd
 
 from .figures import sort_segments, table
-from .plotting import draw
+from .plotting import draw, save
 
 
 def _atomic(path, write):
@@ -46,15 +46,28 @@ def write_text(text, path):
 def read_table(name, start="."):
     """The workflow's table ``figures/<name>.csv``, looked up from ``start`` and its parents (so
     that a notebook finds it whether it runs from the repository root or from its own folder)."""
+    return pd.read_csv(_find(name, start))
+
+
+def _find(name, start):
     here = os.path.abspath(start)
     while True:
         path = os.path.join(here, "figures", f"{name}.csv")
         if os.path.exists(path):
-            return pd.read_csv(path)
+            return path
         parent = os.path.dirname(here)
         if parent == here:
             raise FileNotFoundError(f"figures/{name}.csv: run `snakemake --cores 2` first")
         here = parent
+
+
+def read_figure(name, start="."):
+    """A paper figure's table and the parameters it was built with: ``(df, cfg)``, ready for
+    :func:`stokescradle.plotting.draw`."""
+    df = read_table(name, start)
+    path = os.path.join(os.path.dirname(_find(name, start)), f"{name}.json")
+    with open(path) as fh:
+        return df, json.load(fh)["parameters"]
 
 
 def write_chunk(cfg, solver, k, n, csv_path):
@@ -72,4 +85,10 @@ def write_figure(fig, cfg, solver, csv_path, json_path, pdf_path, parts=None):
     write_csv(df, csv_path)
     write_json(dict(figure=fig, parameters=cfg, solver=solver, package="stokescradle",
                     version=__version__, rows=len(df)), json_path)
-    _atomic(pdf_path, lambda p: draw(df, cfg, p + ".pdf", cfg["caption"]) or os.replace(p + ".pdf", p))
+    write_plot(draw(df, cfg, cfg["caption"]), pdf_path)
+
+
+def write_plot(fig, path):
+    """A :class:`~stokescradle.plotting.Drawing` to ``path`` (PDF or PNG by its suffix), atomically."""
+    suffix = os.path.splitext(path)[1]
+    _atomic(path, lambda p: save(fig, p + suffix) or os.replace(p + suffix, p))

@@ -1,11 +1,18 @@
-"""Figures from the tables of :mod:`stokescradle.figures`; drawing only, no computing."""
+"""Figures from the tables of :mod:`stokescradle.figures`; drawing only, no computing.
+
+Each function returns a :class:`Drawing` (a ``matplotlib.figure.Figure`` built without pyplot,
+so importing this module changes no backend and a notebook's inline display keeps working);
+:func:`save` writes it without dates, so a PDF is byte-identical on a rerun.
+"""
 from __future__ import annotations
 
-import matplotlib
+import io
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib
+import numpy as np
+from matplotlib.figure import Figure
+from matplotlib.patches import PathPatch
+from matplotlib.path import Path
 
 FILL = {"FA": "#222222", "NC": "#7a9cc6", "RNC": "#9e9e9e", "FS": "#fff3c4", "FS/FA": "#5a3d2b",
         "FS/NC": "#cfe3f5", "FS/RNC": "#e3d2a5", "undetermined": "#e41a1c"}
@@ -14,18 +21,40 @@ HATCH_COLOR = {"FS/FA": "#d9c7b8", "FS/RNC": "#6b5a2a", "FS/NC": "#4a6f95"}
 SYMBOL = {"h_min": r"$\hat h_{min}$", "d23": r"$\hat d_{23}^{\,0}$"}
 
 
-def _save(fig, path, caption):
-    fig.text(0.01, 0.005, caption, fontsize=7, ha="left", va="bottom", wrap=True)
-    fig.savefig(path, metadata={"CreationDate": None, "ModDate": None, "Producer": None})
-    plt.close(fig)
+class Drawing(Figure):
+    """A figure that shows itself as a PNG in a notebook (``_repr_png_``), with no pyplot."""
+
+    def _repr_png_(self):
+        buf = io.BytesIO()
+        self.savefig(buf, format="png", dpi=110, metadata={"Software": None})
+        return buf.getvalue()
+
+
+def save(fig, path):
+    """Write ``fig`` (format from the suffix) with no creation date or producer string."""
+    meta = {"Software": None} if str(path).endswith(".png") else {"CreationDate": None, "ModDate": None,
+                                                                   "Producer": None}
+    fig.savefig(path, metadata=meta)
+
+
+def _new(figsize, caption, **kw):
+    fig = Drawing(figsize=figsize)
+    if caption:
+        fig.text(0.01, 0.005, caption, fontsize=7, ha="left", va="bottom", wrap=True)
+    return fig, fig.subplots(**kw)
+
+
+def _finish(fig, caption):
+    fig.tight_layout(rect=(0, 0.05 if caption else 0, 1, 1))
+    return fig
 
 
 def _colors(n):
-    return plt.get_cmap("viridis")(np.linspace(0.0, 0.85, max(n, 1)))
+    return matplotlib.colormaps["viridis"](np.linspace(0.0, 0.85, max(n, 1)))
 
 
-def gaptime(df, cfg, path, caption):
-    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+def gaptime(df, cfg, caption=None):
+    fig, ax = _new((6.4, 4.4), caption)
     sts = list(dict.fromkeys(df["St"]))
     for c, St in zip(_colors(len(sts)), sts):
         d = df[df["St"] == St]
@@ -38,18 +67,24 @@ def gaptime(df, cfg, path, caption):
         ax.axhline(hf23, color="0.4", lw=0.8, ls="-.", label=rf"2-3 film edge $\hat h_{{23}}^f={hf23:g}$")
     ax.set(xlabel=r"$\hat t$", ylabel=r"$\hat h_{12}$, $\hat h_{23}$", xlim=(0, cfg["t_max"]), ylim=(0, None))
     ax.legend(fontsize=7, ncol=2, loc="upper left")
-    fig.tight_layout(rect=(0, 0.05, 1, 1))
-    _save(fig, path, caption)
+    return _finish(fig, caption)
 
 
-def restitution(df, cfg, path, caption):
-    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+def restitution(df, cfg, caption=None):
+    """e12 and e23 against St per curve; a quantity that is zero on every curve is drawn once and
+    said so in the legend, rather than as coinciding lines hidden under each other."""
+    fig, ax = _new((6.4, 4.4), caption)
     curves = list(dict.fromkeys(df["curve"]))
+    for col, ls in (("e12", "-"), ("e23", "--")):
+        if len(curves) > 1 and not df[col].any():
+            ax.plot(df["St"][df["curve"] == curves[0]], np.zeros((df["curve"] == curves[0]).sum()), color="0.3",
+                    lw=1.5, ls=ls, label=rf"$e_{{{col[1:]}}} = 0$ on every curve")
     for c, name in zip(_colors(len(curves)), curves):
         d = df[df["curve"] == name]
         tag = "" if len(curves) == 1 else f" ({name})"
-        ax.plot(d["St"], d["e12"], color=c, lw=1.5, label=rf"$e_{{12}}${tag}")
-        ax.plot(d["St"], d["e23"], color=c, lw=1.5, ls="--", label=rf"$e_{{23}}${tag}")
+        for col, ls in (("e12", "-"), ("e23", "--")):
+            if len(curves) == 1 or df[col].any():
+                ax.plot(d["St"], d[col], color=c, lw=1.5, ls=ls, label=rf"$e_{{{col[1:]}}}${tag}")
         if cfg.get("show_e12_s"):
             ax.plot(d["St"], d["e12_s"], color=c, lw=1.0, ls=":", label=r"$e_{12}^s$ (temporary)")
             band = d[(d["outcome"] == "FA") & d["e12_s"].notna()]
@@ -60,53 +95,76 @@ def restitution(df, cfg, path, caption):
     if cfg.get("experiments_note"):
         ax.plot([], [], " ", label="experimental points: not in the paper's text")
     ax.legend(fontsize=7, loc="upper left")
-    fig.tight_layout(rect=(0, 0.05, 1, 1))
-    _save(fig, path, caption)
+    return _finish(fig, caption)
 
 
-def outcome_map(df, cfg, path, caption):
-    """Outcome regions between the grid lines: where two neighbouring lines cross the same
-    sequence of outcomes, each region is the polygon through its bisected edges on both lines
-    (so boundaries are straight between lines, not stepped); elsewhere each line's segments fill
-    half the band on its side."""
+def _runs(lines):
+    """Maximal runs of consecutive grid lines that cross the same sequence of outcomes."""
+    runs, start = [], 0
+    for i in range(1, len(lines) + 1):
+        if i == len(lines) or list(lines[i][1]["outcome"]) != list(lines[start][1]["outcome"]):
+            runs.append(lines[start:i])
+            start = i
+    return runs
+
+
+def _map_regions(lines):
+    """(xs, ys, outcome) polygons: inside a run each region is one polygon through its bisected
+    edges on every line of the run (no seams along grid lines, boundaries straight between
+    lines); between runs, each line's segments fill half the band on its side."""
+    polys = []
+    runs = _runs(lines)
+    for run in runs:
+        ys = [y for y, _ in run]
+        lo = np.array([g["St_lo"].to_numpy() for _, g in run])
+        hi = np.array([g["St_hi"].to_numpy() for _, g in run])
+        for k, out in enumerate(run[0][1]["outcome"]):
+            polys.append((list(lo[:, k]) + list(hi[::-1, k]), ys + ys[::-1], out))
+    for a, b in zip(runs, runs[1:]):
+        (ya, ga), (yb, gb) = a[-1], b[0]
+        ym = 0.5 * (ya + yb)
+        for yv, g in ((ya, ga), (yb, gb)):
+            for r in g.itertuples(index=False):
+                polys.append(([r.St_lo, r.St_hi, r.St_hi, r.St_lo], [yv, yv, ym, ym], r.outcome))
+    return polys, runs
+
+
+def _ccw_path(xs, ys):
+    v = np.column_stack([xs, ys])
+    area = np.dot(v[:, 0], np.roll(v[:, 1], -1)) - np.dot(v[:, 1], np.roll(v[:, 0], -1))
+    v = v if area >= 0 else v[::-1]
+    return Path(np.vstack([v, v[:1]]), closed=True)
+
+
+def outcome_map(df, cfg, caption=None):
     y = cfg["y"]["name"]
     lines = [(yv, g.sort_values("St_lo")) for yv, g in df.groupby(y)]
-    fig, ax = plt.subplots(figsize=(6.4, 4.6))
-    seen = set()
-
-    def patch(xs, ys, out):
-        ax.fill(xs, ys, facecolor=FILL[out], edgecolor=FILL[out], lw=0.3, hatch=HATCH.get(out),
-                hatchcolor=HATCH_COLOR.get(out, "k"), label=None if out in seen else out)
-        seen.add(out)
-
-    for (ya, a), (yb, b) in zip(lines, lines[1:]):
-        if list(a["outcome"]) == list(b["outcome"]):
-            for ra, rb in zip(a.itertuples(index=False), b.itertuples(index=False)):
-                patch([ra.St_lo, ra.St_hi, rb.St_hi, rb.St_lo], [ya, ya, yb, yb], ra.outcome)
-        else:
-            ym = 0.5 * (ya + yb)
-            for yv, g, y2 in ((ya, a, ym), (yb, b, ym)):
-                for r in g.itertuples(index=False):
-                    patch([r.St_lo, r.St_hi, r.St_hi, r.St_lo], [yv, yv, y2, y2], r.outcome)
-    # the boundaries: the bisected edges, joined from line to line while the sequence is kept
-    for (ya, a), (yb, b) in zip(lines, lines[1:]):
-        if list(a["outcome"]) == list(b["outcome"]):
-            for ea, eb in zip(a["St_lo"].iloc[1:], b["St_lo"].iloc[1:]):
-                ax.plot([ea, eb], [ya, yb], color="#d95f02", lw=1.0)
+    fig, ax = _new((6.4, 4.6), caption)
+    polys, runs = _map_regions(lines)
+    # one compound path per outcome, every piece counter-clockwise: abutting pieces of one path are
+    # then filled (and hatched) as one region, so no antialiasing seam shows where they meet
+    for out in dict.fromkeys(o for _, _, o in polys):
+        pieces = [_ccw_path(xs, ys) for xs, ys, o in polys if o == out]
+        ax.add_patch(PathPatch(Path.make_compound_path(*pieces), facecolor=FILL[out], lw=0, hatch=HATCH.get(out),
+                               hatchcolor=HATCH_COLOR.get(out, "k"), label=out))
+    for run in runs:
+        if len(run) > 1:
+            ys = [yv for yv, _ in run]
+            for k in range(1, len(run[0][1])):
+                ax.plot([g["St_lo"].iloc[k] for _, g in run], ys, color="#d95f02", lw=1.0)
     for yv, g in lines:
         ax.plot(g["St_lo"].iloc[1:], np.full(len(g) - 1, yv), "|", color="#d95f02", ms=5)
     ax.plot([], [], "|", color="#d95f02", label="bisected boundary")
     ax.set(xlabel=r"$St$", ylabel=SYMBOL.get(y, y), xlim=(df["St_lo"].min(), df["St_hi"].max()),
            ylim=(lines[0][0], lines[-1][0]))
     ax.legend(fontsize=8, loc="upper right", framealpha=0.9, edgecolor="k")
-    fig.tight_layout(rect=(0, 0.05, 1, 1))
-    _save(fig, path, caption)
+    return _finish(fig, caption)
 
 
-def _pair_family(df, key, keylabel, solid, dashed, path, caption, **axes):
+def _pair_family(df, key, keylabel, solid, dashed, caption, **axes):
     """Closed-form curves against St/St_s: per value of ``key`` a solid and a dashed curve
     (columns and legend labels given as (column, label) pairs)."""
-    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    fig, ax = _new((6.4, 4.4), caption)
     vals = list(dict.fromkeys(df[key]))
     for c, v in zip(_colors(len(vals)), vals):
         d = df[df[key] == v]
@@ -114,55 +172,60 @@ def _pair_family(df, key, keylabel, solid, dashed, path, caption, **axes):
             ax.plot(d["St_over_St_s"], d[col], color=c, lw=1.4, ls=ls, label=rf"{lab}, {keylabel}$={v:g}$")
     ax.set(xlabel=r"$St/St_s$", **axes)
     ax.legend(fontsize=7, ncol=2)
-    fig.tight_layout(rect=(0, 0.05, 1, 1))
-    _save(fig, path, caption)
+    return _finish(fig, caption)
 
 
-def closed_times(df, cfg, path, caption):
-    _pair_family(df, "h_min", r"$\hat h_{min}$", ("t_c", r"$\hat t_c$"), ("t_s", r"$\hat t_s$"), path, caption,
-                 ylabel=r"$\hat t_c$, $\hat t_s$", yscale="log", ylim=(0.8, 30))
+def closed_times(df, cfg, caption=None):
+    return _pair_family(df, "h_min", r"$\hat h_{min}$", ("t_c", r"$\hat t_c$"), ("t_s", r"$\hat t_s$"), caption,
+                        ylabel=r"$\hat t_c$, $\hat t_s$", yscale="log", ylim=(0.8, 30))
 
 
-def closed_restitution(df, cfg, path, caption):
-    _pair_family(df, "e_dry", r"$e_{dry}$", ("e12", r"$e_{12}$"), ("e23", r"$e_{23}$"), path, caption,
-                 ylabel=r"$e_{12}$, $e_{23}$", ylim=(0, 1))
+def closed_restitution(df, cfg, caption=None):
+    return _pair_family(df, "e_dry", r"$e_{dry}$", ("e12", r"$e_{12}$"), ("e23", r"$e_{23}$"), caption,
+                        ylabel=r"$e_{12}$, $e_{23}$", ylim=(0, 1))
 
 
-def closed_regimes(df, cfg, path, caption):
-    _pair_family(df, "e_dry", r"$e_{dry}$", ("d23_branch_512", "(5.12)"), ("d23_branch_521", "(5.21)"), path,
-                 caption, ylabel=r"$\hat d_{23}^{\,0}$", ylim=(0, cfg.get("d23_max", 6)))
+def closed_regimes(df, cfg, caption=None):
+    return _pair_family(df, "e_dry", r"$e_{dry}$", ("d23_branch_512", "(5.12)"), ("d23_branch_521", "(5.21)"),
+                        caption, ylabel=r"$\hat d_{23}^{\,0}$", ylim=(0, cfg.get("d23_max", 6)))
 
 
-def glass(df, cfg, path, caption):
-    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+def glass(df, cfg, caption=None):
+    fig, ax = _new((6.4, 4.4), caption)
     names = list(dict.fromkeys(df["preset"]))
     for c, name in zip(_colors(len(names)), names):
         d = df[df["preset"] == name]
-        ax.plot(d["St"], d["e12_glass"], color=c, lw=1.5, label=rf"{name}: $h_{{min}}=h_g$ (6.4), $St_s={d['St_s'].iloc[0]:.2f}$")
+        ax.plot(d["St"], d["e12_glass"], color=c, lw=1.5,
+                label=rf"{name}: $h_{{min}}=h_g$ (6.4), $St_s={d['St_s'].iloc[0]:.2f}$")
         ax.plot(d["St"], d["e12_fixed"], color=c, lw=1.2, ls="--", label=rf"{name}: $h_{{min}}$ fixed at its $St_s$ value")
     ax.plot([], [], " ", label="experimental points: not in the paper's text")
     ax.set(xlabel=r"$St$", ylabel=r"$e$", ylim=(0, 1))
     ax.legend(fontsize=7, loc="lower right")
-    fig.tight_layout(rect=(0, 0.05, 1, 1))
-    _save(fig, path, caption)
+    return _finish(fig, caption)
 
 
-def draw(df, cfg, path, caption):
-    {"gaptime": gaptime, "restitution": restitution, "map": outcome_map, "closed_times": closed_times,
-     "closed_restitution": closed_restitution, "closed_regimes": closed_regimes,
-     "glass": glass}[cfg["kind"]](df, cfg, path, caption)
+def draw(df, cfg, caption=None):
+    """The paper figure of kind ``cfg["kind"]`` from its table."""
+    return {"gaptime": gaptime, "restitution": restitution, "map": outcome_map, "closed_times": closed_times,
+            "closed_restitution": closed_restitution, "closed_regimes": closed_regimes,
+            "glass": glass}[cfg["kind"]](df, cfg, caption)
 
 
 MARK = {"RK2 (paper)": "s", "RK4 fixed": "D", "DOP54": "o", "DOP54, 1-D integrated": "*", "RK45": "^",
         "DOP853": "v", "LSODA": "P", "Radau": "X"}
 
 
-def work_precision(df, path, caption):
+def work_precision(df, caption=None):
+    """Wall time against error, one panel per scene on a grid of three columns; the legend takes
+    the spare panel (or sits above when there is none)."""
     scenes = list(dict.fromkeys(df["scene"]))
-    fig, axes = plt.subplots(1, len(scenes), figsize=(3.3 * len(scenes), 3.6), sharey=True)
+    ncols = min(3, len(scenes))
+    nrows = -(-len(scenes) // ncols)
+    fig, axes = _new((3.4 * ncols, 3.0 * nrows + 0.6), caption, nrows=nrows, ncols=ncols, squeeze=False)
+    axes = axes.ravel()
     methods = list(dict.fromkeys(df["method"]))
-    colors = dict(zip(methods, plt.get_cmap("tab10")(np.arange(len(methods)))))
-    for ax, sc in zip(np.atleast_1d(axes), scenes):
+    colors = dict(zip(methods, matplotlib.colormaps["tab10"](np.arange(len(methods)))))
+    for ax, sc in zip(axes, scenes):
         d = df[df["scene"] == sc]
         for m in methods:
             g = d[d["method"] == m]
@@ -172,31 +235,64 @@ def work_precision(df, path, caption):
             ax.loglog(err, g["wall"], marker=MARK.get(m, "o"), color=colors[m], ms=4, lw=1, label=m)
             bad = failed | ~g["outcome_right"].astype(bool)
             ax.loglog(err[bad], g["wall"][bad], "o", mfc="none", mec="r", ms=9)
-        ax.set(title=sc, xlabel="relative error of e12, e23")
-    np.atleast_1d(axes)[0].set_ylabel("wall time per trajectory (s)")
-    np.atleast_1d(axes)[0].plot([], [], "o", mfc="none", mec="r", label="wrong outcome or failed")
-    np.atleast_1d(axes)[-1].legend(fontsize=6, loc="upper right")
-    fig.tight_layout(rect=(0, 0.06, 1, 1))
-    _save(fig, path, caption)
+        ax.set(title=sc, xlabel="relative error of e12, e23", ylabel="wall time per trajectory (s)")
+    axes[0].plot([], [], "o", mfc="none", mec="r", label="wrong outcome or failed")
+    handles = axes[0].get_legend_handles_labels()
+    for ax in axes[len(scenes):]:
+        ax.axis("off")
+    if len(axes) > len(scenes):
+        axes[-1].legend(*handles, fontsize=8, loc="center", frameon=False)
+    else:
+        fig.legend(*handles, fontsize=7, loc="upper center", ncol=5, frameon=False)
+    return _finish(fig, caption)
 
 
-def stability(df, path, caption):
+KINDS = {"misclassified": "wrong outcome", "missed_contact": "steps through h_min",
+         "separation_missed_or_late": "separation missed or late", "gap_nonpositive": "gap <= 0",
+         "undetermined": "undetermined"}
+FIXED = ("RK2 (paper)", "RK4 fixed")
+
+
+def _failure_matrix(d, kinds):
+    """Rows (fixed-step method, failure kind), columns step sizes (large first)."""
+    fixed = d[d["method"].isin(FIXED)]
+    steps = sorted(fixed["setting"].unique(), reverse=True)
+    rows, labels = [], []
+    for m in FIXED:
+        g = fixed[fixed["method"] == m].set_index("setting")
+        for k in kinds:
+            rows.append([g.loc[s, k] for s in steps])
+            labels.append(f"{m}: {KINDS[k]}")
+    return np.array(rows), labels, steps
+
+
+def stability(df, caption=None):
+    """Where each method fails, read at a glance: per grid a heat map of the fraction of points
+    by (fixed-step method, failure kind) and step size; the adaptive methods' clean record and
+    the failure kinds that never occur are stated in the title instead of drawn as zero lines."""
     grids = list(dict.fromkeys(df["grid"]))
-    fig, axes = plt.subplots(2, len(grids), figsize=(5 * len(grids), 6.4), squeeze=False)
-    kinds = [("misclassified", "-", "misclassified"), ("missed_contact", "--", "step through h_min"),
-             ("separation_missed_or_late", ":", "separation missed/late"),
-             ("gap_nonpositive", "-.", "gap <= 0"), ("undetermined", (0, (1, 3)), "undetermined")]
-    for j, gname in enumerate(grids):
+    kinds = [k for k in KINDS if (df[k] > 0).any()]
+    never = [KINDS[k] for k in KINDS if k not in kinds]
+    fig, axes = _new((3.2 + 3.0 * len(grids), 4.2), caption, ncols=len(grids), squeeze=False, sharey=True)
+    for ax, gname in zip(axes[0], grids):
         d = df[df["grid"] == gname]
-        for i, (fixed, xl) in enumerate(((True, "step dt"), (False, "rtol"))):
-            ax = axes[i, j]
-            sel = d[d["method"].isin(["RK2 (paper)", "RK4 fixed"]) == fixed]
-            for m, g in sel.groupby("method", sort=False):
-                for col, ls, lab in kinds:
-                    ax.semilogx(g["setting"], g[col], ls=ls, marker=MARK.get(m, "o"), ms=4,
-                                label=f"{m}: {lab}")
-            ax.set(xlabel=xl, ylabel="fraction of points", title=f"{gname} scene ({'fixed' if fixed else 'adaptive'} steps)",
-                   ylim=(-0.02, 1.02))
-            ax.legend(fontsize=5.5, ncol=2)
-    fig.tight_layout(rect=(0, 0.04, 1, 1))
-    _save(fig, path, caption)
+        mat, labels, steps = _failure_matrix(d, kinds)
+        im = ax.imshow(mat, cmap="Reds", vmin=0, vmax=1, aspect="auto")
+        for (i, j), v in np.ndenumerate(mat):
+            ax.text(j, i, f"{100 * v:.0f}%", ha="center", va="center", fontsize=7,
+                    color="w" if v > 0.55 else "k")
+        ax.set_xticks(range(len(steps)), [f"{s:g}" for s in steps])
+        ax.set_yticks(range(len(labels)), labels, fontsize=7.5)
+        ax.set(xlabel="fixed step dt", title=f"{gname} scene, {d['points'].iloc[0]} points")
+    adaptive = df[~df["method"].isin(FIXED)]
+    clean = not adaptive[list(KINDS)].to_numpy().any()
+    note = (f"Adaptive {' and '.join(adaptive['method'].unique())} (rtol {adaptive['setting'].min():g} to "
+            f"{adaptive['setting'].max():g}): " + ("0 failures of any kind on every grid." if clean
+                                                  else "failures, see the table."))
+    if never:
+        note += f" Never for any method: {', '.join(never)}."
+    fig.suptitle("Where the fixed-step methods fail: fraction of points, by failure kind and step", fontsize=10)
+    fig.text(0.5, 0.11 if caption else 0.04, note, ha="center", fontsize=8)
+    fig.subplots_adjust(left=0.25, right=0.9, bottom=0.26 if caption else 0.2, top=0.88, wspace=0.08)
+    fig.colorbar(im, ax=axes[0].tolist(), label="fraction of points", fraction=0.04, pad=0.02)
+    return fig

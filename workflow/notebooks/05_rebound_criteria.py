@@ -1,44 +1,102 @@
 # %% [markdown]
-# # 5. Rebound criteria and the comparison with experiments (§6, figures 16-18)
+# # 5. Rebound criteria and the experiments (§6, figures 16-18)
 #
-# Three criteria set the contact gap: roughness $h_b$ (6.2), the elastohydrodynamic length
+# Up to now the contact gap $\hat h_{min}$ was a fixed number, the surface roughness. §6 asks what
+# physically stops the approach, and compares the model with the three-sphere experiments of
+# Donahue et al. (2010b). Three criteria set where a pair makes hard contact:
 #
-# $$h_e = (3\pi\theta\mu a^{3/2} v_r/\sqrt2)^{2/5}, \qquad \theta = 2(1-\nu^2)/(\pi E), \tag{6.3}$$
+# * **roughness**: the gap reaches the height of the asperities, $h_b$ (6.2);
+# * **elastohydrodynamic deformation**: the lubrication pressure flattens the spheres at
 #
-# and the glass transition $h_g = (3\mu a v_r/p_{gt})^{1/2}$ (6.4), i.e. $\hat v/\hat h^2 \ge Pg$ (6.7).
-# The largest applies.
+# $$h_e = \Big(\frac{3\pi\theta\mu a^{3/2} v_r}{\sqrt2}\Big)^{2/5}, \qquad \theta = \frac{2(1-\nu^2)}{\pi E}; \tag{6.3}$$
+#
+# * **glass transition** of the oil: the pressure $\sim 3\mu a v_r/h^2$ reaches $p_{gt}$ and the
+#   liquid turns solid,
+#
+# $$h_g = \Big(\frac{3\mu a v_r}{p_{gt}}\Big)^{1/2}, \quad\text{i.e.}\quad \frac{\hat v}{\hat h^2} \ge Pg = \frac{p_{gt}(h_{12}^0)^2}{3\mu a v_1^0}. \tag{6.4, 6.7}$$
+#
+# The largest gap applies. The last two need liquid between the spheres, so the package applies
+# them only inside the film: the contact is at the first moment at which the pair is in its film
+# and the criterion holds, the instant the films touch included. $Pg \le 1$ therefore means a
+# contact at $t = 0$: where the 1-2 films touch, $\hat v/\hat h^2 = 1 \ge Pg$.
+#
+# ## §6.3: the two gaps for the paper's example
 
 # %%
-import matplotlib.pyplot as plt
+from dataclasses import asdict
 
-from stokescradle.io import read_table
+from IPython.display import Markdown
+
 from stokescradle import PRESETS, simulate
 from stokescradle import pairwise as pw
+from stokescradle.io import read_figure, read_table
+from stokescradle.plotting import draw
 
+check = read_table("paper_check").set_index("id")
 d = PRESETS["sec63-donahue"]
-print(f"§6.3: h_e = {d.h_e(0.5) * 1e6:.2f} um (quoted 5), h_g = {d.h_g(0.5) * 1e6:.2f} um (quoted 18)")
-for name in ("fig16-chrome", "fig16-stainless"):
-    ph = PRESETS[name]
-    st, hc = pw.glass_St_s(ph.Pg_ref, ph.e_dry)
-    print(f"{name}: Pg_ref = {ph.Pg_ref:.2f}, glass-transition St_s = {float(st):.4f}, h_min there = {float(hc):.4f}")
+Markdown(f"Stainless spheres of radius 12.7 mm in 12 Pa s oil at $v_r$ = 0.5 m/s: $h_e$ = {d.h_e(0.5) * 1e6:.3f} µm "
+         f"(quoted {check.loc['sec63.h_e', 'quoted']}: {check.loc['sec63.h_e', 'verdict']}), $h_g$ = "
+         f"{d.h_g(0.5) * 1e6:.3f} µm (quoted {check.loc['sec63.h_g', 'quoted']}: {check.loc['sec63.h_g', 'verdict']}). "
+         f"{check.loc['sec63.h_g', 'note']}.")
 
 # %% [markdown]
-# $h_g$ with the stated numbers is 15.1 µm; 18 µm would need $v_r = 0.71$ m/s. Both two-sphere
-# critical numbers (1.7 and 1.5) are reproduced.
+# ## The glass criterion for an isolated pair (figure 16)
 #
-# ## The doublet of §6.4
-# The 2–3 pair starts glued (the approach runs with $4St/3$); at the 1–2 contact momentum passes on
-# through two collisions (4.3), which is exactly (6.5).
+# With $Pg$ fixed by the liquid and the spheres, $Pg = Pg_{ref}/St$: the faster the impact, the
+# earlier the oil solidifies. On the approach $\hat v = 1 - S(\hat h)/St$, so the contact gap is the
+# root of $1 - S(\hat h)/St = Pg\,\hat h^2$, and $e_{12}$ follows from (5.11) with that gap.
+# Figure 16 sets this against a fixed $\hat h_{min}$.
 
 # %%
-r = simulate(St=3.0, Pg=69.4 / 3.0, e_dry=0.99, hf23=1534 / 412, h23_0=10 / 412, doublet=True)
-print(r.outcome, round(r.e12, 4), round(r.e23, 4))
-fig, ax = plt.subplots(1, 2, figsize=(10, 3.6), sharey=True)
-for a, name in zip(ax, ("fig17", "fig18")):
-    t = read_table(name)
-    for curve, g in t.groupby("curve", sort=False):
-        a.plot(g["St"], g["e12"], label=f"e12, {curve}")
-        a.plot(g["St"], g["e23"], "--", label=f"e23, {curve}")
-    a.set(xlabel="St", title=name)
-    a.legend(fontsize=7)
-plt.tight_layout()
+df, cfg = read_figure("fig16")
+draw(df, cfg)
+
+# %%
+rows = ["| preset | Pg_ref | St_s (glass) | h_min there | quoted St_s |", "|---|---|---|---|---|"]
+for name, key in (("fig16-chrome", "fig16.chrome.St_s"), ("fig16-stainless", "fig16.stainless.St_s")):
+    ph = PRESETS[name]
+    st, hc = pw.glass_St_s(ph.Pg_ref, ph.e_dry)
+    rows.append(f"| {name} | {ph.Pg_ref:.3f} | {float(st):.5f} | {float(hc):.5f} | {check.loc[key, 'quoted']} |")
+Markdown("\n".join(rows))
+
+# %% [markdown]
+# ## The doublet of §6.4 (figures 17 and 18)
+#
+# In the experiments spheres 2 and 3 start almost touching, a "doublet" held by its thin film
+# ($h_{23}^0$ = 10 µm, against a combined film of 1.5 mm). The package glues that pair at its
+# gap, so the approach of sphere 1 is against a mass twice as large: the 1-D phase of notebook 1
+# with $\tfrac43 St$. At the 1-2 contact, momentum passes on through two collisions (4.3), first 1-2
+# then 2-3, which is exactly the paper's (6.5). The same run, the phases it went through:
+
+# %%
+ph = PRESETS["fig17-chrome"].at_St(3.0)
+r = simulate(**asdict(ph.collision(criteria=("glass",))))
+rows = ["| t | kind | model |", "|---|---|---|"] + [f"| {t:.4f} | {k} | {m} |" for t, k, m in r.phases]
+Markdown(f"St = 3 (v1_0 = {ph.v1_0:.4f} m/s): **{r.outcome}**, e12 = {r.e12:.4f}, e23 = {r.e23:.4f}.\n\n"
+         + "\n".join(rows))
+
+# %%
+df, cfg = read_figure("fig17")
+draw(df, cfg)
+
+# %%
+c = check["converged"]
+Markdown(f"Figure 17 ($h_{{23}}^0$ = 10 µm): FA/RNC at St = {float(c['fig17.St_FA_RNC']):.4f} (quoted "
+         f"{check.loc['fig17.St_FA_RNC', 'quoted']}), RNC/FS at {float(c['fig17.St_RNC_FS']):.4f} (quoted "
+         f"{check.loc['fig17.St_RNC_FS', 'quoted']}). Neither is reproduced; the evidence: "
+         f"{check.loc['fig17.St_FA_RNC', 'note']}; and {check.loc['fig17.St_RNC_FS', 'note']}.")
+
+# %% [markdown]
+# Figure 18 uses the 5.1 Pa s oil. Its $p_{gt}$ is not stated; the package takes 21 MPa, the
+# two-sphere fit for the same oil (figure 16), as figure 17 takes the 26 MPa fit for its oil. At the
+# upper end of the sweep $St \ge Pg_{ref}$, so $Pg \le 1$: the criterion already holds where the
+# films touch and the collision is dry from $t = 0$.
+
+# %%
+df, cfg = read_figure("fig18")
+draw(df, cfg)
+
+# %%
+ph = PRESETS["fig18-chrome"]
+Markdown(f"For figure 18, $Pg_{{ref}}$ = {ph.Pg_ref:.3f}: the collisions with St above that are dry from "
+         "the first touch of the films.")

@@ -40,8 +40,9 @@ rule paper_check:
         numbers="config/paper_numbers.yaml",
         parts=expand("figures/paper_check/part{k}.json", k=range(CHECK_CHUNKS)),
     output:
-        csv=report("figures/paper_check.csv", caption="../report/check.rst", category="Paper check"),
+        csv=report("figures/paper_check.csv", caption="../report/check_csv.rst", category="Paper check"),
         md="figures/paper_check.md",
+        html=report("figures/paper_check.html", caption="../report/check.rst", category="Paper check"),
     log:
         "figures/logs/paper_check.log",
     threads: 1

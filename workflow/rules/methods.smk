@@ -7,7 +7,7 @@ rule methods_study:
         package=sorted(set(package_sources("precision") + package_sources("plotting"))),
     output:
         csv="figures/{study}.csv",
-        pdf=report("figures/{study}.pdf", category="Methods"),
+        pdf=report("figures/{study}.pdf", caption="../report/method.rst", category="Methods"),
     params:
         study=lambda wc: wc.study,
         repeats=config["methods"]["repeats"],

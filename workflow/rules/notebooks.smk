@@ -8,13 +8,16 @@ rule notebook:
         script="workflow/scripts/render_notebook.py",
         notebook="workflow/notebooks/{name}.py",
         compiled=rules.compile.output[0],
-        package=sorted(set(package_sources("batch") + package_sources("io"))),
+        package=sorted(set(package_sources("batch") + package_sources("io") + package_sources("render"))),
         tables=expand("figures/{fig}.csv", fig=FIGS),
+        studies=expand("figures/{study}.csv", study=("work_precision", "stability")),
+        check="figures/paper_check.csv",
     output:
-        report("figures/notebooks/{name}.html", category="Notebooks"),
+        report("figures/notebooks/{name}.html", caption="../report/notebook.rst", category="Notebooks"),
     params:
         cell_timeout=config["notebooks"]["cell_timeout"],
         timeout=config["notebooks"]["timeout"],
+        figures=lambda wc: config["notebooks"]["parts"][wc.name]["figures"],
     log:
         "figures/logs/notebooks/{name}.log",
     benchmark:

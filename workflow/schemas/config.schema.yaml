@@ -50,10 +50,19 @@ properties:
       repeats: {type: integer, minimum: 1}
   notebooks:
     type: object
-    required: [cell_timeout, timeout]
+    required: [cell_timeout, timeout, parts]
     properties:
       cell_timeout: {type: integer, minimum: 1}
       timeout: {type: integer, minimum: 1}
+      parts:
+        type: object
+        additionalProperties:
+          type: object
+          required: [title, figures]
+          additionalProperties: false
+          properties:
+            title: {type: string}
+            figures: {type: integer, minimum: 0}
   paper_method_scan:
     type: object
     required: [dt, T]

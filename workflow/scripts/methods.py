@@ -2,7 +2,7 @@
 import sys
 
 from stokescradle import plotting, precision
-from stokescradle.io import write_csv
+from stokescradle.io import write_csv, write_plot
 
 sm = snakemake  # noqa: F821
 with open(sm.log[0], "w") as log:
@@ -10,4 +10,4 @@ with open(sm.log[0], "w") as log:
     study = sm.params.study
     df = precision.work_precision(repeats=sm.params.repeats) if study == "work_precision" else precision.stability()
     write_csv(df, sm.output.csv)
-    getattr(plotting, study)(df, sm.output.pdf, sm.params.caption)
+    write_plot(getattr(plotting, study)(df, sm.params.caption), sm.output.pdf)

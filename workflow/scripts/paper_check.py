@@ -4,7 +4,7 @@ import sys
 
 import yaml
 
-from stokescradle.check import changed_verdicts, table, to_markdown
+from stokescradle.check import changed_verdicts, table, to_html, to_markdown
 from stokescradle.io import write_csv, write_text
 
 sm = snakemake  # noqa: F821
@@ -25,3 +25,4 @@ with open(sm.log[0], "w") as log:
     df = df.drop(columns="expect")          # recorded in config/paper_numbers.yaml
     write_csv(df, sm.output.csv)
     write_text(to_markdown(df), sm.output.md)
+    write_text(to_html(df), sm.output.html)

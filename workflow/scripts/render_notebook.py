@@ -1,13 +1,17 @@
-"""Snakemake script: execute one py:percent notebook (from the repository root) and write HTML.
+"""Snakemake script: execute one py:percent notebook (from the repository root) and write offline,
+deterministic HTML (:mod:`stokescradle.render`).
 
 Each cell has ``cell_timeout`` seconds and the whole notebook ``timeout`` seconds; exceeding
-either, or any failing cell, fails the rule (and so CI)."""
+either, any failing cell, a rendered page with a problem (:func:`stokescradle.render.problems`:
+warnings or errors in the output, a remote script, unrendered TeX, too few figures), or a value of
+the paper check typed into the source (:func:`stokescradle.render.typed_values`) fails the rule."""
 import signal
+import sys
 
-import jupytext
-import nbformat
-from nbclient import NotebookClient
-from nbconvert import HTMLExporter
+import pandas as pd
+
+from stokescradle.io import write_text
+from stokescradle.render import execute, problems, to_html, typed_values
 
 sm = snakemake  # noqa: F821
 
@@ -17,13 +21,17 @@ def _too_long(signum, frame):
 
 
 with open(sm.log[0], "w") as log:
+    sys.stderr = log
     signal.signal(signal.SIGALRM, _too_long)
     signal.alarm(int(sm.params.timeout))
-    nb = jupytext.read(sm.input.notebook)
-    NotebookClient(nb, timeout=int(sm.params.cell_timeout), kernel_name="python3",
-                   resources={"metadata": {"path": "."}}).execute()
+    html = to_html(execute(sm.input.notebook, sm.params.cell_timeout))
     signal.alarm(0)
-    body, _ = HTMLExporter().from_notebook_node(nbformat.from_dict(nb))
-    with open(sm.output[0], "w") as fh:
-        fh.write(body)
+    converged = pd.to_numeric(pd.read_csv(sm.input.check)["converged"], errors="coerce").dropna()
+    with open(sm.input.notebook) as fh:
+        typed = typed_values(fh.read(), converged)
+    found = problems(html, sm.params.figures) + [f"converged value {v} typed in the source" for v in typed]
+    if found:
+        print(f"{sm.input.notebook}: " + "; ".join(found), file=log)
+        sys.exit(1)
+    write_text(html, sm.output[0])
     print(f"executed {sm.input.notebook}", file=log)
