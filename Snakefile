@@ -1,24 +1,48 @@
 # stokescradle: every figure of Davis (2019) and the check of the paper's quoted numbers.
 from pathlib import Path
-from snakemake.utils import validate
+from snakemake.utils import min_version, validate
+
+min_version("9.0")
+
+
+include: "workflow/rules/common.smk"
+
+
+# Snakemake's own message for a YAML syntax error names no line: read the file once ourselves.
+load_yaml("config/config.yaml")
+
 
 configfile: "config/config.yaml"
+
+
 validate(config, "workflow/schemas/config.schema.yaml")
+
 
 report: "workflow/report/workflow.rst"
 
+
 FIGS = [f"fig{n:02d}" for n in range(3, 19)]
-include: "workflow/rules/common.smk"
+
+
+include: "workflow/rules/compile.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/check.smk"
 include: "workflow/rules/notebooks.smk"
 include: "workflow/rules/methods.smk"
+include: "workflow/rules/docs.smk"
+
 
 rule all:
     input:
         expand("figures/{fig}.{ext}", fig=FIGS, ext=["csv", "pdf", "json"]),
         "figures/paper_check.csv",
         "figures/paper_check.md",
+        "figures/paper_check.html",
+        "figures/logs/docs_check.txt",
         "figures/paper_method_scan.csv",
-        expand("figures/{study}.{ext}", study=["work_precision", "stability"], ext=["csv", "pdf"]),
+        expand(
+            "figures/{study}.{ext}",
+            study=["work_precision", "stability"],
+            ext=["csv", "pdf"],
+        ),
         expand("figures/notebooks/{name}.html", name=[p.stem for p in NOTEBOOKS]),

@@ -81,7 +81,7 @@ TRANSITIONS = {   # the paper check's converged values (figures/paper_check.csv;
 
 @pytest.mark.parametrize("name", sorted(TRANSITIONS))
 def test_critical_St_gives_the_paper_checks_converged_transitions(name):
-    from stokescradle.figures import scene_kwargs
+    from stokescradle.scenes import scene_kwargs
     scene, by, recorded, brackets = TRANSITIONS[name]
     kw = scene_kwargs(scene, SOLVER)
     lo, hi = np.array(brackets).T

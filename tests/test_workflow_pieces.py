@@ -7,7 +7,9 @@ import pytest
 import yaml
 
 from stokescradle import check
-from stokescradle.io import write_csv, write_figure
+from stokescradle import figures
+from stokescradle.build import gather_segments, write_figure
+from stokescradle.io import write_csv
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 CONFIG = yaml.safe_load((ROOT / "config/config.yaml").read_text())
@@ -55,7 +57,7 @@ def test_figure_outputs_are_byte_identical(tmp_path):
     digests = []
     for k in range(2):
         paths = [tmp_path / f"f{k}.{x}" for x in ("csv", "json", "pdf")]
-        write_figure("fig03", cfg, CONFIG["solver"], *map(str, paths))
+        write_figure("fig03", cfg, CONFIG["solver"], figures.table(cfg, CONFIG["solver"]), *map(str, paths))
         digests.append([hashlib.sha256(p.read_bytes()).hexdigest() for p in paths])
     assert digests[0] == digests[1]
     assert b"CreationDate" not in (tmp_path / "f0.pdf").read_bytes()
@@ -72,14 +74,13 @@ def test_failed_write_leaves_no_file(tmp_path):
 
 
 def test_chunked_map_equals_unchunked_byte_for_byte(tmp_path):
-    from stokescradle.io import write_chunk
     cfg = dict(CONFIG["figures"]["fig14"])
     cfg.update(St=dict(start=4.0, stop=7.0, num=4), y=dict(name="d23", start=0.0, stop=3.0, num=4), xtol=1e-3)
     whole = [tmp_path / f"w.{x}" for x in ("csv", "json", "pdf")]
-    write_figure("fig14", cfg, CONFIG["solver"], *map(str, whole))
+    write_figure("fig14", cfg, CONFIG["solver"], figures.table(cfg, CONFIG["solver"]), *map(str, whole))
     parts = [tmp_path / f"p{k}.csv" for k in range(3)]
     for k, p in enumerate(parts):
-        write_chunk(cfg, CONFIG["solver"], k, 3, str(p))
+        write_csv(figures.table(cfg, CONFIG["solver"], part=(k, 3)), str(p))
     gathered = [tmp_path / f"g.{x}" for x in ("csv", "json", "pdf")]
-    write_figure("fig14", cfg, CONFIG["solver"], *map(str, gathered), parts=list(map(str, parts)))
+    write_figure("fig14", cfg, CONFIG["solver"], gather_segments(list(map(str, parts)), cfg), *map(str, gathered))
     assert whole[0].read_bytes() == gathered[0].read_bytes()

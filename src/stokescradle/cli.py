@@ -15,48 +15,90 @@ from dataclasses import replace
 
 from .outcome import run
 from .params import PRESETS, Collision, Physical, Settings
+from .validate import positive
 
-_DIMLESS = ("St", "h_min", "Pg", "c_e", "e_dry", "hf23", "d23", "h23_0")
-_SI = ("radius", "mass", "density", "viscosity", "h12_0", "v1_0", "E", "nu", "p_gt", "h_b")
+#: option: help (dimensionless groups of §4; lengths on h12_0, speeds on v1_0)
+_DIMLESS = {
+    "St": "Stokes number m v1_0 / (6 pi mu a^2), m and a the reduced mass and radius (> 0); with "
+          "--preset or SI parameters it sets the impact speed v1_0 instead",
+    "h_min": "contact gap (roughness) / h12_0, in (0, 1)",
+    "Pg": "glass-transition group p_gt h12_0^2 / (3 mu a v1_0), (6.7) (> 0)",
+    "c_e": "elastohydrodynamic coefficient: contact at h <= c_e v^(2/5), (6.3) (> 0)",
+    "e_dry": "dry restitution coefficient, in (0, 1] (default 1)",
+    "hf23": "combined 2-3 film / h12_0 (> 0, default 1)",
+    "d23": "2-3 air gap / h12_0 (>= 0, default 0: the 2-3 films touch)",
+    "h23_0": "initial 2-3 gap / h12_0 (default d23 + hf23)",
+}
+_SI = {
+    "radius": "sphere radius, m", "mass": "sphere mass, kg", "density": "sphere density, kg/m^3",
+    "viscosity": "liquid viscosity, Pa s", "h12_0": "combined 1-2 film (initial 1-2 gap), m",
+    "v1_0": "impact speed of sphere 1, m/s", "E": "Young's modulus, Pa", "nu": "Poisson ratio",
+    "p_gt": "glass-transition pressure, Pa", "h_b": "roughness height, m",
+}
+_SI_GAPS = {"si_hf23": "combined 2-3 film, m", "si_h23_0": "initial 2-3 gap, m", "si_d23": "2-3 air gap, m"}
+
+
+def _opt(k):
+    return "--" + k.replace("_", "-")
 
 
 def _parser():
     ap = argparse.ArgumentParser(prog="python -m stokescradle", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="command", required=True)
-    s = sub.add_parser("simulate", help="simulate one collision")
-    for k in _DIMLESS + _SI:
-        s.add_argument("--" + k.replace("_", "-"), dest=k, type=float)
-    s.add_argument("--si-hf23", dest="si_hf23", type=float, help="combined 2-3 film in m (SI mode)")
-    s.add_argument("--si-h23-0", dest="si_h23_0", type=float, help="initial 2-3 gap in m (SI mode)")
-    s.add_argument("--si-d23", dest="si_d23", type=float, help="2-3 air gap in m (SI mode)")
-    s.add_argument("--doublet", action="store_true", help="2-3 pair starts as a glued doublet (§6.4)")
-    s.add_argument("--rebound", choices=("single", "largest"), default=None)
-    s.add_argument("--preset", choices=sorted(PRESETS))
-    s.add_argument("--rtol", type=float, default=1e-10)
-    s.add_argument("--atol", type=float, default=1e-12)
-    s.add_argument("--t-max", dest="t_max", type=float, default=float("inf"))
-    s.add_argument("--json", action="store_true", help="print JSON")
-    s.add_argument("--arrays", action="store_true", help="include t, h12, h23, v12, v23 in the JSON")
+    s = sub.add_parser("simulate", help="simulate one collision",
+                       description="One three-sphere collision: dimensionless (--St ...), in SI units, or "
+                                   "from a preset. Bad input: one line naming the parameter, exit status 2.")
+    dim = s.add_argument_group("dimensionless collision (§4)")
+    for k, h in _DIMLESS.items():
+        dim.add_argument(_opt(k), dest=k, type=float, metavar="X", help=h)
+    si = s.add_argument_group("spheres and liquid in SI units (or overrides of a --preset)")
+    for k, h in _SI.items():
+        si.add_argument(_opt(k), dest=k, type=float, metavar="X", help=h)
+    for k, h in _SI_GAPS.items():
+        si.add_argument(_opt(k), dest=k, type=float, metavar="M", help=h)
+    s.add_argument("--preset", choices=sorted(PRESETS), help="an experiment of §6.4 (SI data of Donahue et al. 2010b)")
+    s.add_argument("--doublet", action="store_true", help="the 2-3 pair starts as a glued doublet (§6.4)")
+    s.add_argument("--rebound", choices=("single", "largest"), default=None,
+                   help="with several criteria: 'largest' contact gap applies (default: the one given)")
+    num = s.add_argument_group("numerics")
+    num.add_argument("--method", choices=("DOP54", "RK45", "DOP853", "Radau", "LSODA"), default="DOP54",
+                     help="integrator of the coupled phases (default DOP54, compiled; the others are scipy's)")
+    num.add_argument("--rtol", type=float, default=1e-10, help="relative tolerance, in [2.2e-14, 0.01] (default 1e-10)")
+    num.add_argument("--atol", type=float, default=1e-12, help="absolute tolerance, in (0, 0.01] (default 1e-12)")
+    num.add_argument("--t-max", dest="t_max", type=float, default=float("inf"),
+                     help="stop at this dimensionless time (> 0, default inf: run to a certified end)")
+    out = s.add_argument_group("output")
+    out.add_argument("--json", action="store_true", help="print JSON")
+    out.add_argument("--arrays", action="store_true", help="include t, h12, h23, v12, v23 in the JSON")
     return ap
+
+
+def _physical(a, si, si_extra) -> Physical:
+    dimless = [_opt(k) for k in _DIMLESS if k not in ("St", "e_dry") and getattr(a, k) is not None]
+    if dimless:
+        raise ValueError(f"{', '.join(dimless)}: dimensionless options cannot be combined with --preset or SI "
+                         "parameters (give the SI ones: --h-b, --p-gt, --E/--nu, --si-hf23, --si-d23, --si-h23-0)")
+    if a.preset:
+        changes = dict(si, **si_extra)
+        if a.e_dry is not None:
+            changes["e_dry"] = a.e_dry
+        if a.doublet:
+            changes["doublet"] = True
+        phys = replace(PRESETS[a.preset], **changes)
+    else:
+        phys = Physical(**si, **si_extra, e_dry=a.e_dry if a.e_dry is not None else 1.0, doublet=a.doublet)
+    if a.St is not None:
+        phys = phys.at_St(positive("St", a.St))
+    return phys
 
 
 def _collision(a) -> Collision:
     si = {k: getattr(a, k) for k in _SI if getattr(a, k) is not None}
-    si_extra = {k[3:]: getattr(a, k) for k in ("si_hf23", "si_h23_0", "si_d23") if getattr(a, k) is not None}
+    si_extra = {k[3:]: getattr(a, k) for k in _SI_GAPS if getattr(a, k) is not None}
     if a.preset or si or si_extra:
-        phys = PRESETS[a.preset] if a.preset else None
-        if phys is None:
-            phys = Physical(**si, **si_extra, e_dry=a.e_dry if a.e_dry is not None else 1.0,
-                            doublet=a.doublet)
-        else:
-            changes = dict(si, **si_extra)
-            if a.e_dry is not None:
-                changes["e_dry"] = a.e_dry
-            phys = replace(phys, **changes)
-        if a.St is not None:
-            phys = phys.at_St(a.St)
-        return phys.collision()
+        c = _physical(a, si, si_extra).collision()
+        return replace(c, rebound=a.rebound) if a.rebound else c
     kw = {k: getattr(a, k) for k in _DIMLESS if getattr(a, k) is not None}
     if "St" not in kw:
         raise ValueError("St: give --St (> 0), or SI parameters / --preset")
@@ -78,8 +120,8 @@ def main(argv=None) -> int:
     a = _parser().parse_args(argv)
     try:
         c = _collision(a)
-        r = run(c, Settings(rtol=a.rtol, atol=a.atol, t_max=a.t_max), record=a.arrays)
-    except ValueError as err:
+        r = run(c, Settings(rtol=a.rtol, atol=a.atol, t_max=a.t_max, method=a.method), record=a.arrays)
+    except (ValueError, TypeError) as err:
         print(f"error: {err}", file=sys.stderr)
         return 2
     out = dict(r.summary(), St=c.St, h_min=c.h_min, Pg=c.Pg, c_e=c.c_e, e_dry=c.e_dry,

@@ -1,17 +1,18 @@
-"""Deterministic outputs: tidy CSVs with fixed float format, JSON sidecars, PDFs without dates.
+"""Reading and writing, nothing else: tidy CSVs with a fixed float format, JSON sidecars, figures
+without dates (byte-identical on a rerun), the workflow's tables, and a script's log.
 
 Files are written to a temporary name and renamed, so a failed run leaves no half-written output.
 """
 from __future__ import annotations
 
+import contextlib
 import json
+import logging
 import os
+import traceback
+import warnings
 
-from . import __version__
 import pandas as pd
-
-from .figures import sort_segments, table
-from .plotting import draw, save
 
 
 def _atomic(path, write):
@@ -70,25 +71,30 @@ def read_figure(name, start="."):
         return df, json.load(fh)["parameters"]
 
 
-def write_chunk(cfg, solver, k, n, csv_path):
-    """One chunk (the k-th of n blocks of grid intervals) of a map figure's table."""
-    write_csv(table(cfg, solver, part=(k, n)), csv_path)
-
-
-def write_figure(fig, cfg, solver, csv_path, json_path, pdf_path, parts=None):
-    """The figure's table (computed, or gathered from chunk CSVs), its sidecar and its PDF."""
-    if parts:
-        df = sort_segments(pd.concat([pd.read_csv(p, keep_default_na=False) for p in parts],
-                                     ignore_index=True), cfg)
-    else:
-        df = table(cfg, solver)
-    write_csv(df, csv_path)
-    write_json(dict(figure=fig, parameters=cfg, solver=solver, package="stokescradle",
-                    version=__version__, rows=len(df)), json_path)
-    write_plot(draw(df, cfg, cfg["caption"]), pdf_path)
-
-
 def write_plot(fig, path):
-    """A :class:`~stokescradle.plotting.Drawing` to ``path`` (PDF or PNG by its suffix), atomically."""
+    """A matplotlib figure to ``path`` (PDF or PNG by its suffix), atomically and with no creation
+    date or producer string."""
     suffix = os.path.splitext(path)[1]
-    _atomic(path, lambda p: save(fig, p + suffix) or os.replace(p + suffix, p))
+    meta = {"Software": None} if suffix == ".png" else {"CreationDate": None, "ModDate": None, "Producer": None}
+    _atomic(path, lambda p: fig.savefig(p + suffix, metadata=meta) or os.replace(p + suffix, p))
+
+
+@contextlib.contextmanager
+def logged(path):
+    """Run a workflow script's body with stderr, warnings and ``logging`` sent to the log file
+    ``path`` for the whole run; an exception's traceback is written there before it propagates
+    (so the job fails and its log says why)."""
+    with open(path, "w") as log, contextlib.redirect_stderr(log), warnings.catch_warnings():
+        warnings.simplefilter("default")
+        warnings.showwarning = lambda msg, cat, fn, ln, file=None, line=None: print(
+            warnings.formatwarning(msg, cat, fn, ln, line), file=log, end="", flush=True)
+        handler = logging.StreamHandler(log)
+        logging.getLogger().addHandler(handler)
+        try:
+            yield log
+        except BaseException:
+            traceback.print_exc(file=log)
+            log.flush()
+            raise
+        finally:
+            logging.getLogger().removeHandler(handler)

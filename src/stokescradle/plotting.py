@@ -2,7 +2,7 @@
 
 Each function returns a :class:`Drawing` (a ``matplotlib.figure.Figure`` built without pyplot,
 so importing this module changes no backend and a notebook's inline display keeps working);
-:func:`save` writes it without dates, so a PDF is byte-identical on a rerun.
+:func:`stokescradle.io.write_plot` writes it without dates, so a PDF is byte-identical on a rerun.
 """
 from __future__ import annotations
 
@@ -28,13 +28,6 @@ class Drawing(Figure):
         buf = io.BytesIO()
         self.savefig(buf, format="png", dpi=110, metadata={"Software": None})
         return buf.getvalue()
-
-
-def save(fig, path):
-    """Write ``fig`` (format from the suffix) with no creation date or producer string."""
-    meta = {"Software": None} if str(path).endswith(".png") else {"CreationDate": None, "ModDate": None,
-                                                                   "Producer": None}
-    fig.savefig(path, metadata=meta)
 
 
 def _new(figsize, caption, **kw):

@@ -69,8 +69,9 @@ def _prerender_math(nb):
                 data["text/markdown"] = tex_to_mathml(data["text/markdown"])
 
 
-def execute(path, cell_timeout, cwd="."):
-    """The notebook at ``path`` (py:percent), executed with fixed cell ids and no timings."""
+def execute(path, cell_timeout, cwd=".", stderr=None):
+    """The notebook at ``path`` (py:percent), executed with fixed cell ids and no timings; the
+    kernel process's own stderr (its start-up warnings) goes to the file ``stderr`` if given."""
     import jupytext
     from nbclient import NotebookClient
 
@@ -78,8 +79,9 @@ def execute(path, cell_timeout, cwd="."):
     for i, cell in enumerate(nb.cells):
         cell.id = f"cell-{i}"
     nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
-    NotebookClient(nb, timeout=int(cell_timeout), kernel_name="python3", record_timing=False,
-                   resources={"metadata": {"path": cwd}}).execute()
+    client = NotebookClient(nb, timeout=int(cell_timeout), kernel_name="python3", record_timing=False,
+                            resources={"metadata": {"path": cwd}})
+    client.execute(**({} if stderr is None else {"stderr": stderr}))
     return nb
 
 

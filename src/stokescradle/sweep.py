@@ -13,6 +13,7 @@ import pandas as pd
 
 from .batch import simulate_many
 from .params import resolve_Pg
+from .validate import check, choice, number
 
 COLUMNS = ["St", "outcome", "e12", "e23", "e12_s", "n_contacts", "t_end"]
 LABELS = {
@@ -68,13 +69,36 @@ def critical_St(lo, hi, St_rtol=1e-6, by="outcome", **kw):
 
     ``lo``/``hi`` are scalars or arrays (one bracket each; other keywords, those of
     :func:`stokescradle.simulate_many` including its ``rtol``/``atol``, broadcast with them).
-    Returns a DataFrame with columns St, below, above (one row per bracket, input order).
+    Returns a DataFrame with columns St, below, above (one row per bracket, input order).  A
+    bracket may be given in either order; its ends must differ and have different labels.
     """
-    lo, hi = np.broadcast_arrays(np.atleast_1d(np.asarray(lo, float)), np.atleast_1d(np.asarray(hi, float)))
+    by = choice("by", by, tuple(LABELS))
+    St_rtol = number("St_rtol", St_rtol)
+    check("St_rtol", St_rtol, 1e-12 <= St_rtol <= 0.1, "in [1e-12, 0.1]")
+    lo, hi = (_bracket_end(name, v) for name, v in (("lo", lo), ("hi", hi)))
+    try:
+        lo, hi = np.broadcast_arrays(lo, hi)
+    except ValueError:
+        raise ValueError(f"lo/hi: {lo.size} and {hi.size} bracket ends do not match") from None
+    same = np.nonzero(lo == hi)[0]
+    if same.size:
+        raise ValueError(f"lo/hi: bracket {int(same[0])} is empty (lo = hi = {lo[same[0]]})")
+    lo, hi = np.minimum(lo, hi), np.maximum(lo, hi)
     n = lo.size
     kw = {k: (np.broadcast_to(v, (n,)).copy() if np.ndim(v) else v) for k, v in kw.items()}
     St, la, lb = bisect(lo.copy(), hi.copy(), kw, St_rtol, by=by, relative=True)
     return pd.DataFrame(dict(St=St, below=la, above=lb))
+
+
+def _bracket_end(name, v):
+    a = np.atleast_1d(np.asarray(v))
+    if a.ndim != 1 or a.dtype.kind not in "iuf":
+        raise TypeError(f"{name} = {v!r} is not a number or a 1-D array of numbers")
+    a = a.astype(float)
+    bad = np.nonzero(~(np.isfinite(a) & (a > 0)))[0]
+    if bad.size:
+        raise ValueError(f"{name}[{int(bad[0])}] = {a[bad[0]]!r} is out of range: {name} must be > 0 and finite")
+    return a
 
 
 def sweep_St(St_grid, xtol=1e-4, **kw):

@@ -1,10 +1,8 @@
 # The paper check: every quoted number, converged and with the paper's RK2 (the entries dealt
 # round-robin over `paper_check.chunks` jobs, gathered into one table); the gather fails the run
 # when a verdict differs from its `expect`.
-import yaml
-
-with open("config/paper_numbers.yaml") as _fh:
-    PAPER_NUMBERS = yaml.safe_load(_fh)
+PAPER_NUMBERS = load_yaml("config/paper_numbers.yaml")
+validate({"entries": PAPER_NUMBERS}, "../schemas/paper_numbers.schema.yaml")
 CHECK_CHUNKS = int(config["paper_check"]["chunks"])
 
 
@@ -13,13 +11,9 @@ rule paper_check_part:
         script="workflow/scripts/paper_check_part.py",
         numbers="config/paper_numbers.yaml",
         compiled=rules.compile.output[0],
-        package=package_sources("check"),
+        package=package_sources("check", "io"),
     output:
         temp("figures/paper_check/part{k}.json"),
-    params:
-        entries=lambda wc: PAPER_NUMBERS[int(wc.k)::CHECK_CHUNKS],
-        solver=config["solver"],
-        paper_method=config["paper_method"],
     log:
         "figures/logs/paper_check/part{k}.log",
     benchmark:
@@ -30,6 +24,10 @@ rule paper_check_part:
     resources:
         runtime=20,
         mem_mb=500,
+    params:
+        entries=lambda wc: PAPER_NUMBERS[int(wc.k) :: CHECK_CHUNKS],
+        solver=config["solver"],
+        paper_method=config["paper_method"],
     script:
         "../scripts/paper_check_part.py"
 
@@ -38,11 +36,20 @@ rule paper_check:
     input:
         script="workflow/scripts/paper_check.py",
         numbers="config/paper_numbers.yaml",
+        package=package_sources("checktable", "io"),
         parts=expand("figures/paper_check/part{k}.json", k=range(CHECK_CHUNKS)),
     output:
-        csv=report("figures/paper_check.csv", caption="../report/check_csv.rst", category="Paper check"),
+        csv=report(
+            "figures/paper_check.csv",
+            caption="../report/check_csv.rst",
+            category="Paper check",
+        ),
         md="figures/paper_check.md",
-        html=report("figures/paper_check.html", caption="../report/check.rst", category="Paper check"),
+        html=report(
+            "figures/paper_check.html",
+            caption="../report/check.rst",
+            category="Paper check",
+        ),
     log:
         "figures/logs/paper_check.log",
     threads: 1
@@ -58,12 +65,9 @@ rule paper_method_scan:
         script="workflow/scripts/paper_method_scan.py",
         numbers="config/paper_numbers.yaml",
         compiled=rules.compile.output[0],
-        package=package_sources("check"),
+        package=package_sources("check", "io"),
     output:
         "figures/paper_method_scan/dt{dt}.csv",
-    params:
-        solver=config["solver"],
-        T=config["paper_method_scan"]["T"],
     log:
         "figures/logs/paper_method_scan_dt{dt}.log",
     benchmark:
@@ -72,6 +76,9 @@ rule paper_method_scan:
     resources:
         runtime=30,
         mem_mb=1000,
+    params:
+        solver=config["solver"],
+        T=config["paper_method_scan"]["T"],
     script:
         "../scripts/paper_method_scan.py"
 
@@ -79,7 +86,11 @@ rule paper_method_scan:
 rule paper_method_scan_table:
     input:
         script="workflow/scripts/gather_csv.py",
-        parts=expand("figures/paper_method_scan/dt{dt}.csv", dt=config["paper_method_scan"]["dt"]),
+        package=package_sources("io"),
+        parts=expand(
+            "figures/paper_method_scan/dt{dt}.csv",
+            dt=config["paper_method_scan"]["dt"],
+        ),
     output:
         "figures/paper_method_scan.csv",
     log:

@@ -1,7 +1,28 @@
 # Source files of the package that a module imports, directly or not: the inputs of the rules that
 # run it, so that an edit to the solver reruns exactly the rules whose code it changes (the
-# package's __init__ imports nothing at import time, so it adds nothing but itself).
+# package's __init__ imports nothing at import time, so it adds nothing but itself). Only
+# module-level imports count: an import inside a function is a deliberate cut (simulate imports
+# the scipy driver only for method != "DOP54"), and a rule that takes that path names the module
+# itself (the method studies name "scipy_driver").
 import ast
+
+import yaml
+
+
+def load_yaml(path):
+    """A YAML file of the workflow; a syntax error names the file, line and column."""
+    try:
+        with open(path) as fh:
+            return yaml.safe_load(fh)
+    except yaml.YAMLError as err:
+        mark = getattr(err, "problem_mark", None)
+        where = (
+            f"{path}, line {mark.line + 1}, column {mark.column + 1}" if mark else path
+        )
+        raise WorkflowError(
+            f"{where}: {getattr(err, 'problem', None) or err}"
+        ) from None
+
 
 PACKAGE = Path("src/stokescradle")
 
@@ -18,13 +39,15 @@ def _module_file(parts):
 def _imports(path):
     """The package's own modules that the module at ``path`` imports (relative imports)."""
     here = list(path.relative_to(PACKAGE).parent.parts)
-    for node in ast.walk(ast.parse(path.read_text())):
+    for node in ast.parse(path.read_text()).body:
         if isinstance(node, ast.ImportFrom) and node.level >= 1:
-            base = here[: len(here) - (node.level - 1)] + (node.module.split(".") if node.module else [])
+            base = here[: len(here) - (node.level - 1)] + (
+                node.module.split(".") if node.module else []
+            )
             target = _module_file(base)
             if target is not None:
                 yield target
-            for alias in node.names:          # "from . import x": x may be a module
+            for alias in node.names:  # "from . import x": x may be a module
                 sub = _module_file(base + [alias.name])
                 if sub is not None:
                     yield sub
@@ -40,26 +63,33 @@ def package_sources(*modules):
             continue
         seen.add(path)
         parent = path.parent
-        while parent != PACKAGE and parent.is_relative_to(PACKAGE):   # a subpackage's __init__ runs too
+        # a subpackage's __init__ runs too
+        while parent != PACKAGE and parent.is_relative_to(PACKAGE):
             todo.append(parent / "__init__.py")
             parent = parent.parent
         todo.extend(_imports(path))
     return sorted(str(p) for p in seen)
 
 
-# numba compiles the solver once, into its cache; every rule that runs the solver waits for this
-# one instead of compiling it in each of its parallel jobs.
-rule compile:
-    input:
-        script="workflow/scripts/compile.py",
-        package=package_sources("outcome", "rk2"),
-    output:
-        "figures/logs/compiled.txt",
-    log:
-        "figures/logs/compile.log",
-    threads: 1
-    resources:
-        runtime=10,
-        mem_mb=2000,
-    script:
-        "../scripts/compile.py"
+# The figures' rules (figures.smk): which tables module and which inputs each one has.
+from stokescradle.closed_tables import KINDS as CLOSED_KINDS
+
+
+def n_chunks(fig):
+    return int(config["figures"][fig].get("chunks", 1))
+
+
+def figure_inputs(fig):
+    """Script, package sources and (for a map) chunks of figure ``fig``'s rule."""
+    closed = config["figures"][fig]["kind"] in CLOSED_KINDS
+    if n_chunks(fig) > 1:
+        return dict(
+            package=package_sources("build"),
+            parts=[f"figures/chunks/{fig}/{k}.csv" for k in range(n_chunks(fig))],
+        )
+    if closed:
+        return dict(package=package_sources("build", "closed_tables"))
+    return dict(
+        package=package_sources("build", "figures"),
+        compiled="figures/logs/compiled.txt",
+    )

@@ -1,27 +1,24 @@
 # One rule per figure of the paper; each writes figures/figNN.{csv,json,pdf} through one script.
-# Outcome maps are scattered over chunks of their grid lines (config: chunks) and gathered by the
-# figure's rule; chunked and unchunked tables are byte-identical.
+# A pairwise figure's table comes from the closed forms alone (stokescradle.closed_tables), so its
+# rule neither waits for the compiled solver nor reruns when the solver changes. Outcome maps are
+# scattered over chunks of their grid lines (config: chunks) and gathered by the figure's rule;
+# chunked and unchunked tables are byte-identical.
+for fig in FIGS:
 
-def n_chunks(fig):
-    return int(config["figures"][fig].get("chunks", 1))
-
-
-def figure_rule(fig):
     rule:
-        name: fig
+        name:
+            fig
         input:
+            **figure_inputs(fig),
             script="workflow/scripts/figure.py",
-            compiled=rules.compile.output[0],
-            package=package_sources("io"),
-            parts=[f"figures/chunks/{fig}/{k}.csv" for k in range(n_chunks(fig))] if n_chunks(fig) > 1 else [],
         output:
             csv=f"figures/{fig}.csv",
             json=f"figures/{fig}.json",
-            pdf=report(f"figures/{fig}.pdf", caption="../report/figure.rst", category="Figures"),
-        params:
-            fig=fig,
-            cfg=config["figures"][fig],
-            solver=config["solver"],
+            pdf=report(
+                f"figures/{fig}.pdf",
+                caption="../report/figure.rst",
+                category="Figures",
+            ),
         log:
             f"figures/logs/{fig}.log",
         benchmark:
@@ -30,6 +27,15 @@ def figure_rule(fig):
         resources:
             runtime=30,
             mem_mb=1000,
+        params:
+            fig=fig,
+            cfg=config["figures"][fig],
+            solver=config["solver"],
+            tables=(
+                "stokescradle.closed_tables"
+                if config["figures"][fig]["kind"] in CLOSED_KINDS
+                else "stokescradle.figures"
+            ),
         script:
             "../scripts/figure.py"
 
@@ -38,13 +44,9 @@ rule map_chunk:
     input:
         script="workflow/scripts/map_chunk.py",
         compiled=rules.compile.output[0],
-        package=package_sources("io"),
+        package=package_sources("figures", "io"),
     output:
         temp("figures/chunks/{fig}/{k}.csv"),
-    params:
-        cfg=lambda wc: config["figures"][wc.fig],
-        solver=config["solver"],
-        n=lambda wc: n_chunks(wc.fig),
     log:
         "figures/logs/chunks/{fig}_{k}.log",
     benchmark:
@@ -56,9 +58,9 @@ rule map_chunk:
     resources:
         runtime=30,
         mem_mb=1000,
+    params:
+        cfg=lambda wc: config["figures"][wc.fig],
+        solver=config["solver"],
+        n=lambda wc: n_chunks(wc.fig),
     script:
         "../scripts/map_chunk.py"
-
-
-for _fig in FIGS:
-    figure_rule(_fig)

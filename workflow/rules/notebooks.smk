@@ -8,16 +8,16 @@ rule notebook:
         script="workflow/scripts/render_notebook.py",
         notebook="workflow/notebooks/{name}.py",
         compiled=rules.compile.output[0],
-        package=sorted(set(package_sources("batch") + package_sources("io") + package_sources("render"))),
+        package=sorted(str(p) for p in PACKAGE.rglob("*.py")),  # a notebook may call any of it
         tables=expand("figures/{fig}.csv", fig=FIGS),
         studies=expand("figures/{study}.csv", study=("work_precision", "stability")),
         check="figures/paper_check.csv",
     output:
-        report("figures/notebooks/{name}.html", caption="../report/notebook.rst", category="Notebooks"),
-    params:
-        cell_timeout=config["notebooks"]["cell_timeout"],
-        timeout=config["notebooks"]["timeout"],
-        figures=lambda wc: config["notebooks"]["parts"][wc.name]["figures"],
+        report(
+            "figures/notebooks/{name}.html",
+            caption="../report/notebook.rst",
+            category="Notebooks",
+        ),
     log:
         "figures/logs/notebooks/{name}.log",
     benchmark:
@@ -26,5 +26,9 @@ rule notebook:
     resources:
         runtime=5,
         mem_mb=1000,
+    params:
+        cell_timeout=config["notebooks"]["cell_timeout"],
+        timeout=config["notebooks"]["timeout"],
+        figures=lambda wc: config["notebooks"]["parts"][wc.name]["figures"],
     script:
         "../scripts/render_notebook.py"

@@ -1,18 +1,23 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
-description: stokescradle workflow configuration
+description: >
+  stokescradle workflow configuration (config/config.yaml; every key is documented in
+  config/README.md). Strict: an unknown key anywhere is an error, so a typo stops `snakemake -n`
+  naming the key instead of silently turning a feature off.
 type: object
+additionalProperties: false
 required: [solver, paper_method, paper_check, paper_method_scan, notebooks, methods, figures]
 definitions:
   range:
     type: object
+    additionalProperties: false
     required: [start, stop, num]
     properties:
       start: {type: number}
       stop: {type: number}
       num: {type: integer, minimum: 2}
-    additionalProperties: false
   scene:
     type: object
+    additionalProperties: false
     properties:
       St: {type: number, exclusiveMinimum: 0}
       h_min: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
@@ -21,50 +26,151 @@ definitions:
       d23: {type: number, minimum: 0}
       h23_0: {type: number, exclusiveMinimum: 0}
       h23_0_um: {type: number, exclusiveMinimum: 0}
-      preset: {type: string}
+      preset: {enum: [fig16-stainless, fig16-chrome, fig17-chrome, fig18-chrome, sec63-donahue]}
       label: {type: string}
+  caption: {type: string, minLength: 1}
+  xtol: {type: number, exclusiveMinimum: 0, maximum: 0.01}
+  e_dry_list: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0, maximum: 1}}
+  h_min: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+  study:
+    type: object
+    additionalProperties: false
+    required: [caption]
+    properties:
+      caption: {$ref: "#/definitions/caption"}
+  # one schema per kind of figure: exactly the keys that kind reads
+  gaptime:
+    type: object
+    additionalProperties: false
+    required: [kind, caption, t_max, scenes]
+    properties:
+      kind: {const: gaptime}
+      caption: {$ref: "#/definitions/caption"}
+      t_max: {type: number, exclusiveMinimum: 0}
+      scenes: {type: array, minItems: 1, items: {$ref: "#/definitions/scene"}}
+  restitution:
+    type: object
+    additionalProperties: false
+    required: [kind, caption, St, xtol, curves]
+    properties:
+      kind: {const: restitution}
+      caption: {$ref: "#/definitions/caption"}
+      St: {$ref: "#/definitions/range"}
+      xtol: {$ref: "#/definitions/xtol"}
+      scene: {$ref: "#/definitions/scene"}
+      curves: {type: array, minItems: 1, items: {$ref: "#/definitions/scene"}}
+      show_e12_s: {type: boolean}
+      experiments_note: {type: boolean}
+  map:
+    type: object
+    additionalProperties: false
+    required: [kind, caption, St, xtol, y, scene]
+    properties:
+      kind: {const: map}
+      caption: {$ref: "#/definitions/caption"}
+      St: {$ref: "#/definitions/range"}
+      xtol: {$ref: "#/definitions/xtol"}
+      chunks: {type: integer, minimum: 1}
+      y_levels: {type: integer, minimum: 0, maximum: 12}
+      y:
+        type: object
+        additionalProperties: false
+        required: [name, start, stop, num]
+        properties:
+          name: {enum: [h_min, d23, hf23]}
+          start: {type: number, minimum: 0}
+          stop: {type: number, exclusiveMinimum: 0}
+          num: {type: integer, minimum: 2}
+      scene: {$ref: "#/definitions/scene"}
+  closed_times:
+    type: object
+    additionalProperties: false
+    required: [kind, caption, St_over_St_s, h_min]
+    properties:
+      kind: {const: closed_times}
+      caption: {$ref: "#/definitions/caption"}
+      St_over_St_s: {$ref: "#/definitions/range"}
+      h_min: {type: array, minItems: 1, items: {$ref: "#/definitions/h_min"}}
+  closed_restitution:
+    type: object
+    additionalProperties: false
+    required: [kind, caption, St_over_St_s, h_min, e_dry]
+    properties:
+      kind: {const: closed_restitution}
+      caption: {$ref: "#/definitions/caption"}
+      St_over_St_s: {$ref: "#/definitions/range"}
+      h_min: {$ref: "#/definitions/h_min"}
+      e_dry: {$ref: "#/definitions/e_dry_list"}
+  closed_regimes:
+    type: object
+    additionalProperties: false
+    required: [kind, caption, St_over_St_s, h_min, e_dry]
+    properties:
+      kind: {const: closed_regimes}
+      caption: {$ref: "#/definitions/caption"}
+      St_over_St_s: {$ref: "#/definitions/range"}
+      h_min: {$ref: "#/definitions/h_min"}
+      e_dry: {$ref: "#/definitions/e_dry_list"}
+      d23_max: {type: number, exclusiveMinimum: 0}
+  glass:
+    type: object
+    additionalProperties: false
+    required: [kind, caption, St, presets]
+    properties:
+      kind: {const: glass}
+      caption: {$ref: "#/definitions/caption"}
+      St: {$ref: "#/definitions/range"}
+      presets: {type: array, minItems: 1, items: {enum: [fig16-stainless, fig16-chrome, fig17-chrome, fig18-chrome]}}
 properties:
   solver:
     type: object
+    additionalProperties: false
     required: [rtol, atol, v_rest]
     properties:
-      rtol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3}
+      rtol: {type: number, minimum: 2.2e-14, maximum: 1.0e-3}
       atol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3}
       v_rest: {type: number, exclusiveMinimum: 0, maximum: 1.0e-2}
   paper_check:
     type: object
-    required: [chunks]
     additionalProperties: false
+    required: [chunks]
     properties:
       chunks: {type: integer, minimum: 1}
   paper_method:
     type: object
+    additionalProperties: false
     required: [dt, T]
     properties:
       dt: {type: number, exclusiveMinimum: 0, maximum: 0.1}
       T: {type: number, exclusiveMinimum: 0}
   methods:
     type: object
+    additionalProperties: false
     required: [repeats, work_precision, stability]
     properties:
       repeats: {type: integer, minimum: 1}
+      work_precision: {$ref: "#/definitions/study"}
+      stability: {$ref: "#/definitions/study"}
   notebooks:
     type: object
+    additionalProperties: false
     required: [cell_timeout, timeout, parts]
     properties:
       cell_timeout: {type: integer, minimum: 1}
       timeout: {type: integer, minimum: 1}
       parts:
         type: object
+        propertyNames: {pattern: "^[0-9]{2}_[a-z_]+$"}
         additionalProperties:
           type: object
-          required: [title, figures]
           additionalProperties: false
+          required: [title, figures]
           properties:
             title: {type: string}
             figures: {type: integer, minimum: 0}
   paper_method_scan:
     type: object
+    additionalProperties: false
     required: [dt, T]
     properties:
       dt: {type: array, items: {type: number, exclusiveMinimum: 0, maximum: 0.1}, minItems: 1}
@@ -72,30 +178,25 @@ properties:
   figures:
     type: object
     propertyNames: {pattern: "^fig(0[3-9]|1[0-8])$"}
-    minProperties: 16
+    required: [fig03, fig04, fig05, fig06, fig07, fig08, fig09, fig10, fig11, fig12, fig13, fig14,
+               fig15, fig16, fig17, fig18]
     additionalProperties:
       type: object
-      required: [kind, caption]
+      required: [kind]
       properties:
         kind: {enum: [gaptime, restitution, map, closed_times, closed_restitution, closed_regimes, glass]}
-        caption: {type: string}
-        t_max: {type: number, exclusiveMinimum: 0}
-        xtol: {type: number, exclusiveMinimum: 0, maximum: 0.01}
-        chunks: {type: integer, minimum: 1}
-        y_levels: {type: integer, minimum: 0, maximum: 12}
-        St: {$ref: "#/definitions/range"}
-        St_over_St_s: {$ref: "#/definitions/range"}
-        y:
-          type: object
-          required: [name, start, stop, num]
-          properties:
-            name: {enum: [h_min, d23, hf23]}
-        scene: {$ref: "#/definitions/scene"}
-        scenes: {type: array, items: {$ref: "#/definitions/scene"}, minItems: 1}
-        curves: {type: array, items: {$ref: "#/definitions/scene"}, minItems: 1}
-        h_min:
-          oneOf:
-            - {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
-            - {type: array, items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}}
-        e_dry: {type: array, items: {type: number, exclusiveMinimum: 0, maximum: 1}}
-        presets: {type: array, items: {type: string}}
+      allOf:
+        - if: {properties: {kind: {const: gaptime}}}
+          then: {$ref: "#/definitions/gaptime"}
+        - if: {properties: {kind: {const: restitution}}}
+          then: {$ref: "#/definitions/restitution"}
+        - if: {properties: {kind: {const: map}}}
+          then: {$ref: "#/definitions/map"}
+        - if: {properties: {kind: {const: closed_times}}}
+          then: {$ref: "#/definitions/closed_times"}
+        - if: {properties: {kind: {const: closed_restitution}}}
+          then: {$ref: "#/definitions/closed_restitution"}
+        - if: {properties: {kind: {const: closed_regimes}}}
+          then: {$ref: "#/definitions/closed_regimes"}
+        - if: {properties: {kind: {const: glass}}}
+          then: {$ref: "#/definitions/glass"}

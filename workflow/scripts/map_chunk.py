@@ -1,10 +1,8 @@
 """Snakemake script: one chunk of an outcome map (a scatter job)."""
-import sys
-
-from stokescradle.io import write_chunk
+from stokescradle.figures import table
+from stokescradle.io import logged, write_csv
 
 sm = snakemake  # noqa: F821
-with open(sm.log[0], "w") as log:
-    sys.stderr = log
-    write_chunk(dict(sm.params.cfg), dict(sm.params.solver), int(sm.wildcards.k),
-                int(sm.params.n), sm.output[0])
+with logged(sm.log[0]):
+    write_csv(table(dict(sm.params.cfg), dict(sm.params.solver), part=(int(sm.wildcards.k), int(sm.params.n))),
+              sm.output[0])

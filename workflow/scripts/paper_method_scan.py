@@ -2,10 +2,10 @@
 import yaml
 
 from stokescradle.check import scan_paper_method
-from stokescradle.io import write_csv
+from stokescradle.io import logged, write_csv
 
 sm = snakemake  # noqa: F821
-with open(sm.log[0], "w") as log:
+with logged(sm.log[0]) as log:
     with open(sm.input.numbers) as fh:
         entries = yaml.safe_load(fh)
     df = scan_paper_method(entries, dict(sm.params.solver), [float(sm.wildcards.dt)], list(sm.params.T),

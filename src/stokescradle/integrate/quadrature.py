@@ -7,6 +7,15 @@ weights and error estimate are QUADPACK's (Piessens et al. 1983, as in scipy.int
 finite interval); the Kronrod rule is exact for polynomials of degree 31 and the embedded Gauss
 rule for degree 19 (tests/test_integrate.py).  The estimate cannot fall below 50 eps of the
 integral of |fun|, so epsrel must exceed 1.1e-14.
+
+Round-off sets a second floor that QUADPACK reports as an error (ier = 2, 3): on an interval
+of width h centred at c the nodes themselves are rounded to eps |c|, so the rule samples fun up to
+eps |c| / h of the interval away from where its weights assume; the integral is then uncertain by
+about 50 eps (|c| / h) times the variation of fun over the interval (QUADPACK's ``resasc``).  On a
+short interval far from 0 (a phase that moves the gap by 1e-13 in ln h) this floor exceeds any
+epsrel.  An estimate at that floor is the best the arithmetic can give, and ``quad`` accepts it
+as converged rather than bisect into ever shorter intervals, where the floor only grows; it
+bisects the subinterval whose error lies furthest above its floor.
 """
 import numpy as np
 
@@ -35,8 +44,8 @@ def quad_for(fun):
 
     @jit
     def gk21(args, a, b, fv):
-        """(integral, error estimate) of the 21-point Kronrod rule on [a, b] (QUADPACK qk21);
-        ``fv`` (21) holds the function values."""
+        """(integral, error estimate, round-off floor of the estimate) of the 21-point Kronrod
+        rule on [a, b] (QUADPACK qk21); ``fv`` (21) holds the function values."""
         c, hl = 0.5 * (a + b), 0.5 * (b - a)
         fc = fun(args, c)
         resg, resk = 0.0, WGK[10] * fc
@@ -56,39 +65,41 @@ def quad_for(fun):
         resasc *= h
         if resasc != 0.0 and err != 0.0:
             err = resasc * min(1.0, (200.0 * err / resasc) ** 1.5)
+        floor = 50.0 * EPS * abs(c) / h * resasc if h > 0.0 else 0.0
         if resabs * h > 1e-290:
-            err = max(50.0 * EPS * resabs * h, err)
-        return resk * hl, err
+            floor = max(floor, 50.0 * EPS * resabs * h)
+        return resk * hl, max(err, floor), floor
 
     @jit
     def quad(args, a, b, epsrel, epsabs):
         if a == b:
             return 0.0, 0.0, True
         fv = np.empty(20)
-        total, total_err = gk21(args, a, b, fv)
-        if total_err <= max(epsabs, epsrel * abs(total)):
+        total, total_err, total_floor = gk21(args, a, b, fv)
+        if total_err <= max(epsabs, epsrel * abs(total), total_floor):
             return total, total_err, True
-        w = np.empty((4, LIMIT + 1))           # lo, hi, value, error of each subinterval
-        w[0, 0], w[1, 0], w[2, 0], w[3, 0] = a, b, total, total_err
+        w = np.empty((5, LIMIT + 1))           # lo, hi, value, error, floor of each subinterval
+        w[0, 0], w[1, 0], w[2, 0], w[3, 0], w[4, 0] = a, b, total, total_err, total_floor
         n = 1
-        while total_err > max(epsabs, epsrel * abs(total)):
+        while total_err > max(epsabs, epsrel * abs(total), total_floor):
             if n > LIMIT:
                 return total, total_err, False
-            i = 0
+            i = 0                            # the largest error above its round-off floor
             for j in range(1, n):
-                if w[3, j] > w[3, i]:
+                if w[3, j] - w[4, j] > w[3, i] - w[4, i]:
                     i = j
             lo, hi = w[0, i], w[1, i]
             mid = 0.5 * (lo + hi)
-            v1, e1 = gk21(args, lo, mid, fv)
-            v2, e2 = gk21(args, mid, hi, fv)
-            w[0, n], w[1, n], w[2, n], w[3, n] = mid, hi, v2, e2
-            w[1, i], w[2, i], w[3, i] = mid, v1, e1
+            v1, e1, f1 = gk21(args, lo, mid, fv)
+            v2, e2, f2 = gk21(args, mid, hi, fv)
+            w[0, n], w[1, n], w[2, n], w[3, n], w[4, n] = mid, hi, v2, e2, f2
+            w[1, i], w[2, i], w[3, i], w[4, i] = mid, v1, e1, f1
             n += 1
-            total, total_err = 0.0, 0.0
+            total, total_err, total_floor = 0.0, 0.0, 0.0
             for j in range(n):
                 total += w[2, j]
                 total_err += w[3, j]
+                total_floor += w[4, j]
         return total, total_err, True
 
     return quad

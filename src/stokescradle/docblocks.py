@@ -1,0 +1,83 @@
+"""Numbers of the documentation that come from the build, generated between markers.
+
+A block is written in a Markdown file as::
+
+    <!-- build:check-summary -->
+    ...generated text...
+    <!-- /build:check-summary -->
+
+:func:`blocks` renders every block from the workflow's tables (the paper check and the RK2 scan,
+both deterministic); :func:`fill` puts them between their markers and :func:`stale` lists the
+blocks whose text differs from what the tables give.  The workflow's ``docs_check`` rule fails on a
+stale block (so CI does), and ``snakemake update_docs`` rewrites them.  Pandas only.
+"""
+from __future__ import annotations
+
+import re
+
+import pandas as pd
+
+from .checktable import to_markdown
+
+MARKER = re.compile(r"(<!-- build:(?P<name>[a-z0-9-]+) -->\n)(?P<body>.*?)(<!-- /build:(?P=name) -->)", re.S)
+VERDICTS = (("reproduced", "reproduced by the converged model"),
+            ("paper_method_only", "reproduced only by the paper's own fixed-step RK2 (artefacts of its numerics)"),
+            ("not_reproduced", "not reproduced by either"))
+
+
+def _num(v, digits=5):
+    try:
+        return f"{float(v):.{digits}g}"
+    except ValueError:
+        return str(v)
+
+
+def _summary(check):
+    counts = check["verdict"].value_counts()
+    parts = [f"{counts.get(v, 0)} are {text}" for v, text in VERDICTS]
+    rows = check.set_index("id")
+    cite = [(i, rows.loc[i]) for i in ("fig04.St5_equal_films.outcome", "fig14.St_FA_NC", "sec63.h_g")
+            if i in rows.index]
+    eg = "; ".join(f"`{i}`: quoted {r['quoted']}, converged {_num(r['converged'])}" for i, r in cite)
+    return (f"Of the {len(check)} numbers and outcomes the paper quotes, " + ", ".join(parts[:-1])
+            + f", and {parts[-1]}" + (f" (among them {eg})" if eg else "") + ".\n")
+
+
+def _disputed(check):
+    rest = check[check["verdict"] != "reproduced"]
+    lines = ["| id | quoted | converged | paper's RK2 | verdict | evidence |", "|---|---|---|---|---|---|"]
+    lines += [f"| {r.id} | {r.quoted} | {_num(r.converged)} | {_num(r.paper_method)} | {r.verdict} | "
+              f"{str(r.note).replace('|', '/') if pd.notna(r.note) else ''} |" for r in rest.itertuples()]
+    return "\n".join(lines) + "\n"
+
+
+def _scan(scan):
+    score = scan.groupby(["dt", "T"])["match"].agg(["sum", "count"]).reset_index()
+    best = score.sort_values(["sum", "dt", "T"], ascending=[False, True, True]).iloc[0]
+    coarse = score[score["dt"] == score["dt"].max()]["sum"].max()
+    return (f"Of the (dt, T) pairs searched (dt {', '.join(f'{d:g}' for d in sorted(score['dt'].unique()))} "
+            f"by T {', '.join(f'{t:g}' for t in sorted(score['T'].unique()))}), dt = {best['dt']:g} with "
+            f"T = {best['T']:g} explains the most quoted numbers ({int(best['sum'])} of the {int(best['count'])} "
+            f"that are not closed forms; dt = {score['dt'].max():g} explains {int(coarse)} at best).\n")
+
+
+def blocks(check, scan):
+    """Every generated block, by name, from the paper check and the paper-method scan tables."""
+    return {"check-summary": _summary(check), "check-disputed": _disputed(check),
+            "check-table": to_markdown(check), "paper-method-scan": _scan(scan)}
+
+
+def fill(text, generated):
+    """``text`` with every block between its markers replaced by its generated version; a marker
+    naming no known block is an error."""
+    def put(m):
+        name = m.group("name")
+        if name not in generated:
+            raise KeyError(f"<!-- build:{name} -->: no such generated block (known: {sorted(generated)})")
+        return m.group(1) + generated[name] + m.group(4)
+    return MARKER.sub(put, text)
+
+
+def stale(text, generated):
+    """Names of the blocks in ``text`` whose content differs from the generated one."""
+    return [m.group("name") for m in MARKER.finditer(text) if m.group("body") != generated.get(m.group("name"))]

@@ -1,0 +1,16 @@
+# numba compiles the solver once, into its cache; every rule that runs the solver waits for this
+# one instead of compiling it in each of its parallel jobs.
+rule compile:
+    input:
+        script="workflow/scripts/compile.py",
+        package=package_sources("outcome", "rk2"),
+    output:
+        "figures/logs/compiled.txt",
+    log:
+        "figures/logs/compile.log",
+    threads: 1
+    resources:
+        runtime=10,
+        mem_mb=2000,
+    script:
+        "../scripts/compile.py"
