@@ -30,6 +30,7 @@ include: "workflow/rules/check.smk"
 include: "workflow/rules/notebooks.smk"
 include: "workflow/rules/methods.smk"
 include: "workflow/rules/docs.smk"
+include: "workflow/rules/models.smk"
 
 
 rule all:
@@ -39,6 +40,8 @@ rule all:
         "figures/paper_check.md",
         "figures/paper_check.html",
         "figures/logs/docs_check.txt",
+        "figures/pairwise_models.csv",
+        "figures/pairwise_models.pdf",
         "figures/paper_method_scan.csv",
         expand(
             "figures/{study}.{ext}",

@@ -128,6 +128,7 @@ notebooks:                             # literate notebooks, executed and render
     04_maps: {title: "Sequential collisions and maps (§5.3-5.4, figures 13-15): the window (5.19), FS/ outcomes, drift-back", figures: 3}
     05_rebound_criteria: {title: "Rebound criteria and the experiments (§6, figures 16-18): h_e, h_g, the glass criterion, the doublet", figures: 3}
     06_speed_accuracy: {title: "Speed against accuracy: the work-precision and stability charts, read for a user choosing a method", figures: 2}
+    08_dem: {title: "For discrete-element modellers: where the sequential and soft-sphere models fail, and a wet-restitution table", figures: 1}
     07_paper_check: {title: "The paper check: every quoted number against the converged one and the paper's RK2, with the evidence", figures: 1}
 
 methods:                               # the speed-against-accuracy and stability studies
@@ -139,3 +140,12 @@ methods:                               # the speed-against-accuracy and stabilit
 
 # the step sizes and final times searched for the pair that best explains the paper's numbers
 paper_method_scan: {dt: [0.001, 0.0025, 0.005, 0.01], T: [10.0, 20.0, 40.0]}
+
+# Where DEM's pairwise models fail: the sequential-binary and soft-sphere models against the
+# exact one on the map scenes (figures/pairwise_models.{csv,pdf}, stokescradle.compare)
+pairwise_models:
+  maps: [fig08, fig14, fig15]          # the map figures whose scenes are compared
+  n_St: 16                             # grid points in St per map
+  n_y: 8                               # grid points in the map's other parameter
+  stiffness: [1.0e+3, 1.0e+4, 1.0e+5, 1.0e+6, 1.0e+7]   # the soft model's convergence study
+  caption: "Pairwise models against the exact one. Top rows: each model's outcome on a 16 x 8 grid of the scenes of figures 8, 14, 15 (cells), the exact bisected boundaries (black), wrong outcomes crossed. Bottom: e12, e23 errors along St (figure 14's scene, d23 = 0); wall time per collision of each model, same run; the soft model's e12 against (5.11) as its contact stiffness grows."

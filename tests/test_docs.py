@@ -42,7 +42,9 @@ def test_an_unknown_block_is_an_error():
 @pytest.mark.parametrize("path", DOCS, ids=lambda p: p.name)
 def test_every_marker_names_a_generated_block(path):
     names = {m.group("name") for m in MARKER.finditer(path.read_text())}
-    assert names <= set(blocks(CHECK, SCAN))
+    models = pd.DataFrame(dict(panel=["map", "convergence", "convergence"], scene="s", model="soft",
+                               outcome="FA", exact_outcome="FA", stiffness=[None, 1e3, 1e4], error=[None, 0.3, 0.1]))
+    assert names <= set(blocks(CHECK, SCAN, models))
 
 
 def test_readme_is_a_front_page():

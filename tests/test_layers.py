@@ -12,11 +12,11 @@ LAYERS = [
     ("settings", {"validate", "params", "jit"}),
     ("physics", {"lubrication", "pairwise", "kinematics", "contact"}),
     ("solvers", {"integrate", "phases", "machine"}),
-    ("API", {"outcome", "batch", "rk2", "scipy_driver", "cli", "__main__"}),
+    ("API", {"outcome", "batch", "rk2", "scipy_driver", "sequential", "soft", "models"}),
     ("sweeps", {"sweep"}),
-    ("tables", {"scenes", "figures", "closed_tables", "check", "checktable", "precision"}),
+    ("tables", {"scenes", "figures", "closed_tables", "check", "checktable", "precision", "compare", "dem_table"}),
     ("plots", {"plotting"}),
-    ("outputs", {"build", "docblocks", "render"}),
+    ("outputs", {"build", "docblocks", "render", "cli", "__main__"}),
 ]
 LEVEL = {m: i for i, (_, mods) in enumerate(LAYERS) for m in mods}
 STANDALONE = {"io", "plotting", "render", "checktable", "lubrication", "validate"}   # no package imports

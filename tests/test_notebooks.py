@@ -20,7 +20,7 @@ def _defined(path):
 
 
 def test_there_is_a_notebook_per_part_of_the_paper_and_each_is_configured():
-    assert len(NOTEBOOKS) == 7
+    assert len(NOTEBOOKS) == 8
     parts = yaml.safe_load((ROOT / "config/config.yaml").read_text())["notebooks"]["parts"]
     assert sorted(parts) == [p.stem for p in NOTEBOOKS]
     assert all(parts[p.stem]["figures"] >= 1 for p in NOTEBOOKS)

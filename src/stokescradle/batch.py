@@ -19,7 +19,7 @@ from . import machine
 from .kinematics import ST_CERTIFIED, STATUS
 from .outcome import compile_machine, machine_numerics
 from .params import Settings, check_collisions
-from .validate import count, flag
+from .validate import choice, count, flag
 
 INPUTS = ("St", "h_min", "Pg", "c_e", "e_dry", "hf23", "d23", "h23_0", "doublet")
 OUTPUTS = ("outcome", "e12", "e23", "e12_s", "n_contacts", "t_end", "zero", "reason")
@@ -55,14 +55,15 @@ def run_many(cols: dict, h23_0: np.ndarray, s: Settings) -> dict:
 def simulate_many(St, h_min=None, e_dry=1.0, hf23=1.0, d23=0.0, h23_0=None, doublet=False, *,
                   Pg=None, c_e=None, rebound="single", rtol=1e-10, atol=1e-12, t_max=math.inf,
                   max_events=10_000, max_steps=200_000, v_rest=1e-4, pairs="exact", chunk=4096,
-                  progress=False) -> pd.DataFrame:
+                  progress=False, model="exact", soft=None) -> pd.DataFrame:
     """:func:`stokescradle.simulate` for arrays: each keyword a scalar or 1-D array (broadcast).
 
     Every point is validated by the rules of :class:`stokescradle.params.Collision` (the error
     names the first bad point); nan in ``h_min``, ``Pg``, ``c_e`` or ``h23_0`` means "not given"
     at that point.  Returns one row per trajectory, in input order: the inputs, then ``outcome,
     e12, e23, e12_s, n_contacts, t_end, zero, reason``.  With ``progress``, a line on stderr after
-    each ``chunk`` of points (at most about ten lines).
+    each ``chunk`` of points (at most about ten lines).  ``model`` and ``soft`` as in
+    :func:`stokescradle.simulate` (the approximate models run point by point).
     """
     s = Settings(rtol=rtol, atol=atol, pairs=pairs, t_max=t_max, max_events=max_events,
                  max_steps=max_steps, v_rest=v_rest)
@@ -72,9 +73,17 @@ def simulate_many(St, h_min=None, e_dry=1.0, hf23=1.0, d23=0.0, h23_0=None, doub
     chunk = count("chunk", chunk)
     if flag("progress", progress):
         chunk = max(256, min(chunk, -(-n // 10)))
+    model = choice("model", model, ("exact", "sequential", "soft"))
+    if model != "exact":
+        from .models import many
+        step = lambda part, g: many(part, g, s, model, soft)     # noqa: E731
+    elif soft is not None:
+        raise ValueError("soft: a contact law is for model='soft' only")
+    else:
+        step = lambda part, g: run_many(part, g, s)              # noqa: E731
     parts = []
     for a in range(0, n, chunk):
-        parts.append(run_many({k: v[a:a + chunk] for k, v in cols.items()}, gap[a:a + chunk], s))
+        parts.append(step({k: v[a:a + chunk] for k, v in cols.items()}, gap[a:a + chunk]))
         if progress:
             print(f"simulate_many: {min(a + chunk, n)}/{n} trajectories done", file=sys.stderr, flush=True)
     df = pd.DataFrame({k: cols[k] for k in INPUTS})

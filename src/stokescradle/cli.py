@@ -4,6 +4,7 @@ Dimensionless:  simulate --St 8 --h-min 0.05 --e-dry 1 [--hf23 2 --d23 1 --h23-0
 SI units:       simulate --radius 0.0127 --mass 0.0656 --viscosity 5.1 --h12-0 180e-6 --v1-0 0.1
                          --p-gt 21e6 --e-dry 0.99
 A preset:       simulate --preset fig17-chrome --St 3   (presets: stokescradle.PRESETS)
+For DEM codes:  table --h-min 0.05 --e-dry 0.9 --out wet_restitution.csv
 Bad input prints one line naming the parameter and exits with status 2.
 """
 from __future__ import annotations
@@ -13,6 +14,7 @@ import json
 import sys
 from dataclasses import replace
 
+from .models import run_model
 from .outcome import run
 from .params import PRESETS, Collision, Physical, Settings
 from .validate import positive
@@ -71,7 +73,30 @@ def _parser():
     out = s.add_argument_group("output")
     out.add_argument("--json", action="store_true", help="print JSON")
     out.add_argument("--arrays", action="store_true", help="include t, h12, h23, v12, v23 in the JSON")
+    num.add_argument("--model", choices=("exact", "sequential", "soft"), default="exact",
+                     help="the exact model (default), or an approximation to compare: sequential binary "
+                          "collisions, or the soft-sphere DEM model")
+    t = sub.add_parser("table", help="a wet-restitution table (CSV) for DEM codes",
+                       description="e_wet of a pair (5.11) and the simultaneous three-sphere outcome, e12, e23 "
+                                   "against St; the header states the St definition and its conversions.")
+    t.add_argument("--h-min", dest="h_min", type=float, required=True, help="contact gap / h12_0, in (0, 1)")
+    t.add_argument("--e-dry", dest="e_dry", type=float, required=True, help="dry restitution, in (0, 1]")
+    t.add_argument("--hf23", type=float, default=1.0, help="2-3 film / h12_0 (> 0, default 1)")
+    t.add_argument("--St-min", dest="St_min", type=float, default=0.5, help="smallest St (> 0, default 0.5)")
+    t.add_argument("--St-max", dest="St_max", type=float, default=50.0, help="largest St (default 50)")
+    t.add_argument("--n", type=int, default=100, help="number of St, geometrically spaced (default 100)")
+    t.add_argument("--out", required=True, help="the CSV file to write")
     return ap
+
+
+def _table(a) -> int:
+    from .dem_table import table, to_csv
+    from .io import write_text
+
+    df = table(a.h_min, a.e_dry, a.hf23, a.St_min, a.St_max, a.n)
+    write_text(to_csv(df, a.h_min, a.e_dry, a.hf23), a.out)
+    print(f"{a.out}: {len(df)} rows, St {a.St_min:g} to {a.St_max:g}")
+    return 0
 
 
 def _physical(a, si, si_extra) -> Physical:
@@ -119,9 +144,12 @@ def _finite_or_null(obj):
 def main(argv=None) -> int:
     a = _parser().parse_args(argv)
     try:
+        if a.command == "table":
+            return _table(a)
         c = _collision(a)
-        r = run(c, Settings(rtol=a.rtol, atol=a.atol, t_max=a.t_max, method=a.method), record=a.arrays)
-    except (ValueError, TypeError) as err:
+        s = Settings(rtol=a.rtol, atol=a.atol, t_max=a.t_max, method=a.method)
+        r = run(c, s, record=a.arrays) if a.model == "exact" else run_model(c, s, a.model)
+    except (ValueError, TypeError, OSError) as err:
         print(f"error: {err}", file=sys.stderr)
         return 2
     out = dict(r.summary(), St=c.St, h_min=c.h_min, Pg=c.Pg, c_e=c.c_e, e_dry=c.e_dry,

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import re
 
+import numpy as np
 import pandas as pd
 
 from .checktable import to_markdown
@@ -61,10 +62,30 @@ def _scan(scan):
             f"that are not closed forms; dt = {score['dt'].max():g} explains {int(coarse)} at best).\n")
 
 
-def blocks(check, scan):
-    """Every generated block, by name, from the paper check and the paper-method scan tables."""
-    return {"check-summary": _summary(check), "check-disputed": _disputed(check),
-            "check-table": to_markdown(check), "paper-method-scan": _scan(scan)}
+def _models(pm):
+    """The deterministic findings of the pairwise-models comparison (not its wall times)."""
+    m = pm[pm["panel"] == "map"]
+    ult = lambda s: s.str.removeprefix("FS/")      # noqa: E731
+    m = m.assign(wrong=m["outcome"] != m["exact_outcome"], wrong_u=ult(m["outcome"]) != ult(m["exact_outcome"]))
+    g = m.groupby(["scene", "model"])[["wrong", "wrong_u"]].mean().reset_index()
+    lines = ["| scene | model | outcome wrong | ultimate outcome (no FS/ prefix) wrong |", "|---|---|---|---|"]
+    lines += [f"| {r.scene} | {r.model} | {100 * r.wrong:.1f} % | {100 * r.wrong_u:.1f} % |" for r in g.itertuples()]
+    c = pm[pm["panel"] == "convergence"]
+    slope = -np.polyfit(np.log(c["stiffness"].astype(float)), np.log(c["error"].astype(float)), 1)[0]
+    at = c.set_index("stiffness")["error"]
+    lines += ["", f"The soft model's e12 error against (5.11) falls at order {slope:.2f} in the stiffness: "
+              + ", ".join(f"{100 * e:.2g} % at k = {k:.0e}" for k, e in at.items()) + "."]
+    return "\n".join(lines) + "\n"
+
+
+def blocks(check, scan, models=None):
+    """Every generated block, by name, from the paper check, the paper-method scan and (if given)
+    the pairwise-models tables."""
+    out = {"check-summary": _summary(check), "check-disputed": _disputed(check),
+           "check-table": to_markdown(check), "paper-method-scan": _scan(scan)}
+    if models is not None:
+        out["dem-findings"] = _models(models)
+    return out
 
 
 def fill(text, generated):

@@ -20,7 +20,7 @@ import numpy as np
 from . import jit, machine
 from .kinematics import KINDS, STATUS, ST_CERTIFIED, Params
 from .params import Collision, Settings
-from .validate import check, finite, flag
+from .validate import check, choice, finite, flag
 
 PAIRS = ("12", "23")
 LABELS = {(False, False): "FA", (False, True): "NC", (True, False): "RNC", (True, True): "FS"}
@@ -140,13 +140,17 @@ def result(c, s, ints, floats, ev, tr, ph) -> Result:
 def simulate(St, h_min=None, e_dry=1.0, hf23=1.0, d23=0.0, h23_0=None, doublet=False, *, Pg=None,
              c_e=None, rebound="single", rtol=1e-10, atol=1e-12, t_max=math.inf, max_events=10_000,
              max_steps=200_000, v_rest=1e-4, t_out=None, record=True, method="DOP54",
-             pairs="exact") -> Result:
+             pairs="exact", model="exact", soft=None) -> Result:
     """Simulate one three-sphere collision (dimensionless, §4) to a certified outcome.
 
     The collision's parameters are those of :class:`stokescradle.params.Collision`, the numerics
     those of :class:`stokescradle.params.Settings`; both are validated here.  ``t_out`` continues
     the recorded trajectory to that time after the end is certain (for plotting); ``record``
-    keeps the trajectory at all.
+    keeps the trajectory at all.  ``model`` is "exact" (the paper's model, this package's solver),
+    or an approximation to compare with it: "sequential" (isolated binary collisions by the closed
+    forms of §5.2, :mod:`stokescradle.sequential`) or "soft" (a DEM soft-sphere model with the
+    contact law ``soft``, a :class:`stokescradle.soft.SoftContact`, :mod:`stokescradle.soft`);
+    those record no trajectory.
     """
     c = Collision(St=St, e_dry=e_dry, h_min=h_min, Pg=Pg, c_e=c_e, hf23=hf23, d23=d23, h23_0=h23_0,
                   doublet=doublet, rebound=rebound)
@@ -155,4 +159,10 @@ def simulate(St, h_min=None, e_dry=1.0, hf23=1.0, d23=0.0, h23_0=None, doublet=F
     if t_out is not None:
         t_out = finite("t_out", t_out)
         check("t_out", t_out, t_out >= 0, ">= 0 and finite, or None")
-    return run(c, s, t_out=t_out, record=flag("record", record))
+    record = flag("record", record)
+    if choice("model", model, ("exact", "sequential", "soft")) != "exact":
+        from .models import run_model
+        return run_model(c, s, model, soft)
+    if soft is not None:
+        raise ValueError("soft: a contact law is for model='soft' only")
+    return run(c, s, t_out=t_out, record=record)

@@ -9,6 +9,8 @@ from __future__ import annotations
 import io
 
 import matplotlib
+import matplotlib.lines
+import matplotlib.patches
 import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.patches import PathPatch
@@ -129,6 +131,19 @@ def _ccw_path(xs, ys):
     return Path(np.vstack([v, v[:1]]), closed=True)
 
 
+def _boundaries(ax, lines, runs, color, lw=1.0, ticks=True):
+    """The bisected boundaries of a map: joined from line to line while the sequence is kept,
+    and (``ticks``) marked on every line."""
+    for run in runs:
+        if len(run) > 1:
+            ys = [yv for yv, _ in run]
+            for k in range(1, len(run[0][1])):
+                ax.plot([g["St_lo"].iloc[k] for _, g in run], ys, color=color, lw=lw)
+    if ticks:
+        for yv, g in lines:
+            ax.plot(g["St_lo"].iloc[1:], np.full(len(g) - 1, yv), "|", color=color, ms=5)
+
+
 def outcome_map(df, cfg, caption=None):
     y = cfg["y"]["name"]
     lines = [(yv, g.sort_values("St_lo")) for yv, g in df.groupby(y)]
@@ -140,13 +155,7 @@ def outcome_map(df, cfg, caption=None):
         pieces = [_ccw_path(xs, ys) for xs, ys, o in polys if o == out]
         ax.add_patch(PathPatch(Path.make_compound_path(*pieces), facecolor=FILL[out], lw=0, hatch=HATCH.get(out),
                                hatchcolor=HATCH_COLOR.get(out, "k"), label=out))
-    for run in runs:
-        if len(run) > 1:
-            ys = [yv for yv, _ in run]
-            for k in range(1, len(run[0][1])):
-                ax.plot([g["St_lo"].iloc[k] for _, g in run], ys, color="#d95f02", lw=1.0)
-    for yv, g in lines:
-        ax.plot(g["St_lo"].iloc[1:], np.full(len(g) - 1, yv), "|", color="#d95f02", ms=5)
+    _boundaries(ax, lines, runs, "#d95f02")
     ax.plot([], [], "|", color="#d95f02", label="bisected boundary")
     ax.set(xlabel=r"$St$", ylabel=SYMBOL.get(y, y), xlim=(df["St_lo"].min(), df["St_hi"].max()),
            ylim=(lines[0][0], lines[-1][0]))
@@ -289,3 +298,74 @@ def stability(df, caption=None):
     fig.subplots_adjust(left=0.25, right=0.9, bottom=0.26 if caption else 0.2, top=0.88, wspace=0.08)
     fig.colorbar(im, ax=axes[0].tolist(), label="fraction of points", fraction=0.04, pad=0.02)
     return fig
+
+
+MODEL_COLOR = {"exact": "#222222", "sequential": "#1b9e77", "soft": "#7570b3"}
+
+
+def _model_map(ax, d, exact_map, y_name):
+    """One model's outcomes on the grid (cells), wrong points crossed, exact boundaries over it."""
+    St, y = np.sort(d["St"].unique()), np.sort(d["y"].unique())
+    dx, dy = (St[1] - St[0]) / 2, (y[1] - y[0]) / 2
+    for r in d.itertuples(index=False):
+        color = FILL.get(r.outcome, "#e41a1c")
+        ax.add_patch(matplotlib.patches.Rectangle((r.St - dx, r.y - dy), 2 * dx, 2 * dy, lw=0.6,
+                                                  facecolor=color, edgecolor=color))
+    bad = d[d["outcome"] != d["exact_outcome"]]
+    ax.plot(bad["St"], bad["y"], "x", color="#e41a1c", ms=4, mew=1.2)
+    lines = [(yv, g.sort_values("St_lo")) for yv, g in exact_map.groupby(y_name)]
+    _boundaries(ax, lines, _runs(lines), "k", lw=1.2, ticks=False)
+    ax.set(xlim=(St[0] - dx, St[-1] + dx), ylim=(y[0] - dy, y[-1] + dy))
+
+
+def pairwise_models(df, exact_maps, y_names, caption=None):
+    """The approximate models against the exact one: per scene and model the outcome map (exact
+    boundaries in black, wrong points crossed), e12 and e23 errors along St, the cost per
+    collision, and the soft model's convergence with stiffness."""
+    scenes = list(exact_maps)
+    fig, axes = _new((4.0 * len(scenes), 11.0), caption, nrows=3, ncols=len(scenes), squeeze=False)
+    m = df[df["panel"] == "map"]
+    for j, sc in enumerate(scenes):
+        for i, model in enumerate(("sequential", "soft")):
+            ax = axes[i, j]
+            d = m[(m["scene"] == sc) & (m["model"] == model)]
+            _model_map(ax, d, exact_maps[sc], y_names[sc])
+            wrong = float((d["outcome"] != d["exact_outcome"]).mean())
+            ult = float((d["outcome"].str.removeprefix("FS/") != d["exact_outcome"].str.removeprefix("FS/")).mean())
+            ax.set(title=f"{sc} scene, {model}: {100 * wrong:.0f} % wrong\n({100 * ult:.0f} % without the FS/ prefix)",
+                   xlabel=r"$St$", ylabel=SYMBOL.get(y_names[sc], y_names[sc]))
+    outs = sorted(set(m["outcome"]) | set(m["exact_outcome"]))
+    handles = [matplotlib.patches.Patch(facecolor=FILL.get(o, "#e41a1c"), label=o) for o in outs]
+    handles += [matplotlib.lines.Line2D([], [], color="k", label="exact boundary"),
+                matplotlib.lines.Line2D([], [], ls="", marker="x", color="#e41a1c", label="outcome wrong")]
+    axes[0, -1].legend(handles=handles, fontsize=6.5, loc="upper right", framealpha=0.9)
+    _errors_panel(axes[2, 0], df[df["panel"] == "errors"])
+    _cost_panel(axes[2, 1], df[df["panel"] == "cost"])
+    _convergence_panel(axes[2, 2], df[df["panel"] == "convergence"])
+    return _finish(fig, caption)
+
+
+def _errors_panel(ax, e):
+    for model, g in e.groupby("model", sort=False):
+        for col, ls in (("e12", "-"), ("e23", "--")):
+            ax.semilogy(g["St"], (g[col] - g[f"{col}_exact"]).abs().clip(lower=1e-16), ls=ls,
+                        color=MODEL_COLOR[model], label=f"{model}: |{col} error|")
+    ax.set(xlabel=r"$St$", ylabel="absolute error", title=f"{e['scene'].iloc[0]}:\ne against the exact model")
+    ax.legend(fontsize=6.5)
+
+
+def _cost_panel(ax, c):
+    cost = c.groupby("model", sort=False)["seconds_per_collision"].mean()
+    ax.bar(cost.index, cost.to_numpy() * 1e6, color=[MODEL_COLOR[k] for k in cost.index])
+    ax.set(yscale="log", ylabel=r"wall time per collision ($\mu$s)", title="cost per collision (same run)")
+    for i, v in enumerate(cost.to_numpy()):
+        ax.text(i, v * 1e6, f"{v * 1e6:.3g}", ha="center", va="bottom", fontsize=7)
+
+
+def _convergence_panel(ax, c):
+    ax.loglog(c["stiffness"], c["error"], "o-", color=MODEL_COLOR["soft"], label="soft: |e12 / (5.11) - 1|")
+    k = c["stiffness"].to_numpy()
+    ax.loglog(k, c["error"].iloc[0] * (k / k[0]) ** -0.5, "k:", lw=0.8, label=r"slope $-1/2$")
+    ax.set(xlabel="contact stiffness k", ylabel="relative error of e12",
+           title="soft model, isolated pair\n(St 10, h_min 0.05, e_dry 0.9)")
+    ax.legend(fontsize=6.5)

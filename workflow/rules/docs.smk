@@ -10,6 +10,7 @@ rule docs_check:
         package=package_sources("docblocks", "io"),
         check="figures/paper_check.csv",
         scan="figures/paper_method_scan.csv",
+        models="figures/pairwise_models.csv",
         docs=DOCS,
     output:
         "figures/logs/docs_check.txt",
@@ -28,6 +29,7 @@ rule update_docs:
         package=package_sources("docblocks", "io"),
         check="figures/paper_check.csv",
         scan="figures/paper_method_scan.csv",
+        models="figures/pairwise_models.csv",
         docs=DOCS,
     output:
         touch("figures/logs/docs_updated.txt"),

@@ -12,6 +12,7 @@ rule notebook:
         tables=expand("figures/{fig}.csv", fig=FIGS),
         studies=expand("figures/{study}.csv", study=("work_precision", "stability")),
         check="figures/paper_check.csv",
+        beyond="figures/pairwise_models.csv",
     output:
         report(
             "figures/notebooks/{name}.html",

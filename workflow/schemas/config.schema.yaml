@@ -5,7 +5,7 @@ description: >
   naming the key instead of silently turning a feature off.
 type: object
 additionalProperties: false
-required: [solver, paper_method, paper_check, paper_method_scan, notebooks, methods, figures]
+required: [solver, paper_method, paper_check, paper_method_scan, notebooks, methods, figures, pairwise_models]
 definitions:
   range:
     type: object
@@ -175,6 +175,16 @@ properties:
     properties:
       dt: {type: array, items: {type: number, exclusiveMinimum: 0, maximum: 0.1}, minItems: 1}
       T: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
+  pairwise_models:
+    type: object
+    additionalProperties: false
+    required: [maps, n_St, n_y, stiffness, caption]
+    properties:
+      maps: {type: array, minItems: 1, items: {enum: [fig08, fig14, fig15]}}
+      n_St: {type: integer, minimum: 2, maximum: 200}
+      n_y: {type: integer, minimum: 2, maximum: 200}
+      stiffness: {type: array, minItems: 2, items: {type: number, minimum: 10}}
+      caption: {$ref: "#/definitions/caption"}
   figures:
     type: object
     propertyNames: {pattern: "^fig(0[3-9]|1[0-8])$"}
