@@ -57,6 +57,28 @@ def crossed(left, right, direction):
     return left * right < 0
 
 
+def _locate_for(on_step):
+    """The compiled ``locate(args, s_a, s_b, left)``: the crossing in (s_a, s_b] of the event
+    ``on_step``, whose sign at s_a is ``left`` (the bracket shrunk towards s_a first if the sign
+    there is not ``left``)."""
+    brentq = brentq_for(on_step)
+
+    @jit
+    def locate(args, s_a, s_b, left):
+        if _sign(on_step(args, s_a)) != left:
+            s = s_b
+            while True:
+                s = s_a + 0.5 * (s - s_a)
+                if s - s_a < 1e-15:
+                    return s_a
+                if _sign(on_step(args, s)) == left:
+                    s_a = s
+                    break
+        return brentq(args, s_a, s_b, XTOL, 4.0 * EPS)
+
+    return locate
+
+
 def events_for(fun):
     """(start_signs, first_crossing, update_signs) compiled for the event function ``fun``."""
 
@@ -65,7 +87,7 @@ def events_for(fun):
         evargs, k, y0, h, Q = args
         return fun(evargs, k, evaluate(y0, h, Q, s))
 
-    brentq = brentq_for(on_step)
+    locate = _locate_for(on_step)
 
     @jit
     def start_signs(evargs, y, fy, armed, signs):
@@ -85,19 +107,6 @@ def events_for(fun):
                 if fire < 0 and d_k != 0 and signs[k] == d_k:
                     fire = k
         return fire
-
-    @jit
-    def locate(args, s_a, s_b, left):
-        if _sign(on_step(args, s_a)) != left:
-            s = s_b
-            while True:
-                s = s_a + 0.5 * (s - s_a)
-                if s - s_a < 1e-15:
-                    return s_a
-                if _sign(on_step(args, s)) == left:
-                    s_a = s
-                    break
-        return brentq(args, s_a, s_b, XTOL, 4.0 * EPS)
 
     @jit
     def first_crossing(evargs, y0, h, Q, armed, signs, left, s_left):
