@@ -67,6 +67,8 @@ def test_models_run_in_simulate_many_with_the_same_columns():
     (lambda: SoftContact(stiffness=1.0), ValueError, "stiffness"),
     (lambda: SoftContact(steps_per_contact=2), ValueError, "steps_per_contact"),
     (lambda: simulate_many(St=[8.0], h_min=0.05, model="x"), ValueError, "model = 'x'"),
+    (lambda: simulate(St=8.0, h_min=0.05, model="soft", t_out=5.0), ValueError, "t_out/method"),
+    (lambda: simulate(St=8.0, h_min=0.05, model="sequential", method="RK45"), ValueError, "t_out/method"),
 ])
 def test_model_arguments_are_validated(call, exc, named):
     with pytest.raises(exc) as err:

@@ -161,6 +161,9 @@ def simulate(St, h_min=None, e_dry=1.0, hf23=1.0, d23=0.0, h23_0=None, doublet=F
         check("t_out", t_out, t_out >= 0, ">= 0 and finite, or None")
     record = flag("record", record)
     if choice("model", model, ("exact", "sequential", "soft")) != "exact":
+        if t_out is not None or s.method != "DOP54":
+            raise ValueError(f"t_out/method: model={model!r} records no trajectory and has its own numerics "
+                             "(leave t_out None and method 'DOP54')")
         from .models import run_model
         return run_model(c, s, model, soft)
     if soft is not None:
