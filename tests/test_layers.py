@@ -14,12 +14,12 @@ LAYERS = [
     ("solvers", {"integrate", "phases", "machine"}),
     ("API", {"outcome", "batch", "rk2", "scipy_driver", "sequential", "soft", "models"}),
     ("sweeps", {"sweep"}),
-    ("tables", {"scenes", "figures", "closed_tables", "check", "checktable", "precision", "compare", "dem_table"}),
+    ("tables", {"scenes", "figures", "closed_tables", "check", "checktable", "precision", "compare", "dem_table", "scores"}),
     ("plots", {"plotting"}),
     ("outputs", {"build", "docblocks", "render", "cli", "__main__"}),
 ]
 LEVEL = {m: i for i, (_, mods) in enumerate(LAYERS) for m in mods}
-STANDALONE = {"io", "plotting", "render", "checktable", "lubrication", "validate"}   # no package imports
+STANDALONE = {"io", "render", "checktable", "scores", "lubrication", "validate"}   # no package imports
 
 
 def _top(path):

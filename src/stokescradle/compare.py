@@ -68,22 +68,6 @@ def soft_convergence(stiffness, St=10.0, h_min=0.05, e_dry=0.9):
     return pd.DataFrame(rows)
 
 
-def convergence_order(df):
-    """The fitted order of the soft model's e12 error in the stiffness (slope of log error)."""
-    c = df[df["panel"] == "convergence"]
-    return -float(np.polyfit(np.log(c["stiffness"]), np.log(c["error"]), 1)[0])
-
-
-def wrong_fraction(df):
-    """Per (scene, model): the fraction of the map's points where the model's outcome is not the
-    exact one (``wrong``), and where even the ultimate outcome (without the FS/ prefix) is not
-    (``wrong_ultimate``)."""
-    m = df[df["panel"] == "map"]
-    ult = lambda s: s.str.removeprefix("FS/")      # noqa: E731
-    m = m.assign(wrong=m["outcome"] != m["exact_outcome"], wrong_ultimate=ult(m["outcome"]) != ult(m["exact_outcome"]))
-    return m.groupby(["scene", "model"])[["wrong", "wrong_ultimate"]].mean().reset_index()
-
-
 def table(cfgs, solver, n_St=16, n_y=8, St_line=None, stiffness=(1e3, 1e4, 1e5, 1e6, 1e7)):
     """The whole table for the map figures ``cfgs`` ({name: config}); ``St_line`` the St of the
     errors panel (default 3 to 10 on figure 14's scene at d23 = 0)."""

@@ -15,10 +15,10 @@ from __future__ import annotations
 
 import re
 
-import numpy as np
 import pandas as pd
 
 from .checktable import to_markdown
+from .scores import convergence_order, wrong_fraction
 
 MARKER = re.compile(r"(<!-- build:(?P<name>[a-z0-9-]+) -->\n)(?P<body>.*?)(<!-- /build:(?P=name) -->)", re.S)
 VERDICTS = (("reproduced", "reproduced by the converged model"),
@@ -64,17 +64,12 @@ def _scan(scan):
 
 def _models(pm):
     """The deterministic findings of the pairwise-models comparison (not its wall times)."""
-    m = pm[pm["panel"] == "map"]
-    ult = lambda s: s.str.removeprefix("FS/")      # noqa: E731
-    m = m.assign(wrong=m["outcome"] != m["exact_outcome"], wrong_u=ult(m["outcome"]) != ult(m["exact_outcome"]))
-    g = m.groupby(["scene", "model"])[["wrong", "wrong_u"]].mean().reset_index()
     lines = ["| scene | model | outcome wrong | ultimate outcome (no FS/ prefix) wrong |", "|---|---|---|---|"]
-    lines += [f"| {r.scene} | {r.model} | {100 * r.wrong:.1f} % | {100 * r.wrong_u:.1f} % |" for r in g.itertuples()]
-    c = pm[pm["panel"] == "convergence"]
-    slope = -np.polyfit(np.log(c["stiffness"].astype(float)), np.log(c["error"].astype(float)), 1)[0]
-    at = c.set_index("stiffness")["error"]
-    lines += ["", f"The soft model's e12 error against (5.11) falls at order {slope:.2f} in the stiffness: "
-              + ", ".join(f"{100 * e:.2g} % at k = {k:.0e}" for k, e in at.items()) + "."]
+    lines += [f"| {r.scene} | {r.model} | {100 * r.wrong:.1f} % | {100 * r.wrong_ultimate:.1f} % |"
+              for r in wrong_fraction(pm).itertuples()]
+    at = pm[pm["panel"] == "convergence"].set_index("stiffness")["error"]
+    lines += ["", f"The soft model's e12 error against (5.11) falls at order {convergence_order(pm):.2f} in the "
+              "stiffness: " + ", ".join(f"{100 * e:.2g} % at k = {k:.0e}" for k, e in at.items()) + "."]
     return "\n".join(lines) + "\n"
 
 

@@ -16,6 +16,8 @@ from matplotlib.figure import Figure
 from matplotlib.patches import PathPatch
 from matplotlib.path import Path
 
+from .scores import wrong_fraction
+
 FILL = {"FA": "#222222", "NC": "#7a9cc6", "RNC": "#9e9e9e", "FS": "#fff3c4", "FS/FA": "#5a3d2b",
         "FS/NC": "#cfe3f5", "FS/RNC": "#e3d2a5", "undetermined": "#e41a1c"}
 HATCH = {"FS/FA": "//", "FS/RNC": "..", "FS/NC": "\\\\"}
@@ -325,14 +327,14 @@ def pairwise_models(df, exact_maps, y_names, caption=None):
     scenes = list(exact_maps)
     fig, axes = _new((4.0 * len(scenes), 11.0), caption, nrows=3, ncols=len(scenes), squeeze=False)
     m = df[df["panel"] == "map"]
+    score = wrong_fraction(df).set_index(["scene", "model"])
     for j, sc in enumerate(scenes):
         for i, model in enumerate(("sequential", "soft")):
             ax = axes[i, j]
-            d = m[(m["scene"] == sc) & (m["model"] == model)]
-            _model_map(ax, d, exact_maps[sc], y_names[sc])
-            wrong = float((d["outcome"] != d["exact_outcome"]).mean())
-            ult = float((d["outcome"].str.removeprefix("FS/") != d["exact_outcome"].str.removeprefix("FS/")).mean())
-            ax.set(title=f"{sc} scene, {model}: {100 * wrong:.0f} % wrong\n({100 * ult:.0f} % without the FS/ prefix)",
+            _model_map(ax, m[(m["scene"] == sc) & (m["model"] == model)], exact_maps[sc], y_names[sc])
+            w = score.loc[(sc, model)]
+            ax.set(title=f"{sc} scene, {model}: {100 * w['wrong']:.0f} % wrong\n"
+                         f"({100 * w['wrong_ultimate']:.0f} % without the FS/ prefix)",
                    xlabel=r"$St$", ylabel=SYMBOL.get(y_names[sc], y_names[sc]))
     outs = sorted(set(m["outcome"]) | set(m["exact_outcome"]))
     handles = [matplotlib.patches.Patch(facecolor=FILL.get(o, "#e41a1c"), label=o) for o in outs]

@@ -27,9 +27,9 @@ import math
 import numpy as np
 
 from . import pairwise as pw
+from .outcome import PAIRS, label
 from .params import Collision, Settings
 
-PAIRS = ("12", "23")
 #: a closing speed this small is round-off of the closed forms (e_dry = 1 with equal films gives
 #: sphere 2 exactly sphere 1's speed after the 2-3 collision): zero, as in the exact model
 ZERO = 1e-12
@@ -123,6 +123,4 @@ def run_sequential(c: Collision, s: Settings):
     # out of its film, or leaving it: separated (zero final speed included, as in the exact model)
     sep = [not b.glued[q] and (b.h[q] > b.hf[q] or -b.closing(q) > 0.0) for q in (0, 1)]
     e = [max(-b.closing(q), 0.0) if sep[q] else 0.0 for q in (0, 1)]
-    base = {(False, False): "FA", (False, True): "NC", (True, False): "RNC", (True, True): "FS"}[tuple(sep)]
-    outcome = f"FS/{base}" if full_sep and base != "FS" else base
-    return outcome, e[0], e[1], e12_s, events, phases, t, n, "certified"
+    return label(True, sep[0], sep[1], full_sep), e[0], e[1], e12_s, events, phases, t, n, "certified"

@@ -39,6 +39,7 @@ import numpy as np
 
 from .jit import jit
 from .kinematics import f, phi
+from .outcome import PAIRS, label
 from .validate import check, count, positive
 
 #: the state columns of the compiled loop's event log: t, pair (0, 1), kind (0 touch, 1 contact,
@@ -172,11 +173,9 @@ def simulate_soft(c, soft: SoftContact, max_events=10_000):
     log = np.zeros((max_events, 3))
     status, v12, v23, h12, h23, t, n_ev, n_con, e12_s, full, steps = run_soft(
         c.St, c.e_dry, c.h_min, c.hf23, c.h23_0, float(soft.stiffness), damp, dt, int(soft.max_steps), log)
-    events = tuple((float(r[0]), ("12", "23")[int(r[1])], EVENT_KINDS[int(r[2])]) for r in log[:n_ev])
+    events = tuple((float(r[0]), PAIRS[int(r[1])], EVENT_KINDS[int(r[2])]) for r in log[:n_ev])
     if status != 0:
         return "undetermined", math.nan, math.nan, e12_s, events, ((0.0, "soft", "velocity Verlet"),), t, n_con, steps, STATUS[status]
     sep = (h12 >= 1.0 or v12 < 0.0, h23 >= c.hf23 or v23 < 0.0)
-    base = {(False, False): "FA", (False, True): "NC", (True, False): "RNC", (True, True): "FS"}[sep]
-    outcome = f"FS/{base}" if full and base != "FS" else base
     e = (max(-v12, 0.0) if sep[0] else 0.0, max(-v23, 0.0) if sep[1] else 0.0)
-    return outcome, e[0], e[1], e12_s, events, ((0.0, "soft", "velocity Verlet"),), t, n_con, steps, STATUS[0]
+    return label(True, sep[0], sep[1], full), e[0], e[1], e12_s, events, ((0.0, "soft", "velocity Verlet"),), t, n_con, steps, STATUS[0]

@@ -29,7 +29,7 @@
 # %%
 from IPython.display import Markdown
 
-from stokescradle import compare, simulate
+from stokescradle import scores, simulate
 from stokescradle.io import read_figure, read_table
 from stokescradle.plotting import pairwise_models
 
@@ -44,13 +44,13 @@ pairwise_models(pm, maps, y_names)
 # ## How often each model is wrong
 
 # %%
-wrong = compare.wrong_fraction(pm)
+wrong = scores.wrong_fraction(pm)
 cost = pm[pm["panel"] == "cost"].groupby("model")["seconds_per_collision"].mean()
 rows = ["| scene | model | outcome wrong | ultimate outcome wrong |", "|---|---|---|---|"]
 rows += [f"| {r.scene} | {r.model} | {100 * r.wrong:.1f} % | {100 * r.wrong_ultimate:.1f} % |" for r in wrong.itertuples()]
 Markdown("\n".join(rows) + "\n\nCost per collision, measured in one run: "
          + ", ".join(f"{m} {1e6 * cost[m]:.3g} µs ({cost[m] / cost['exact']:.3g} x exact)" for m in cost.index)
-         + f". The soft model's e12 converges to (5.11) at order {compare.convergence_order(pm):.2f} in the "
+         + f". The soft model's e12 converges to (5.11) at order {scores.convergence_order(pm):.2f} in the "
          "stiffness, that is at first order in the contact time.")
 
 # %% [markdown]

@@ -1,7 +1,7 @@
 """Snakemake script: the sequential-binary and soft-sphere models against the exact one (CSV + PDF)."""
 import pandas as pd
 
-from stokescradle import compare, plotting
+from stokescradle import compare, plotting, scores
 from stokescradle.io import logged, write_csv, write_plot
 
 sm = snakemake  # noqa: F821
@@ -13,5 +13,5 @@ with logged(sm.log[0]) as log:
     maps = {name: pd.read_csv(path, keep_default_na=False) for name, path in zip(p["maps"], sm.input.maps)}
     write_plot(plotting.pairwise_models(df, maps, {n: cfgs[n]["y"]["name"] for n in cfgs}, p["caption"]),
                sm.output.pdf)
-    print(compare.wrong_fraction(df).to_string(index=False), file=log)
-    print(f"soft model's order in the stiffness: {compare.convergence_order(df):.3f}", file=log)
+    print(scores.wrong_fraction(df).to_string(index=False), file=log)
+    print(f"soft model's order in the stiffness: {scores.convergence_order(df):.3f}", file=log)
