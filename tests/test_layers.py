@@ -9,17 +9,17 @@ import pytest
 
 PKG = pathlib.Path(__file__).resolve().parents[1] / "src/stokescradle"
 LAYERS = [
-    ("settings", {"validate", "params", "jit"}),
-    ("physics", {"lubrication", "pairwise", "kinematics", "contact"}),
+    ("settings", {"validate", "params", "jit", "layout", "state", "result"}),
+    ("physics", {"system", "pairwise"}),
     ("solvers", {"integrate", "phases", "machine"}),
-    ("API", {"outcome", "batch", "rk2", "scipy_driver", "sequential", "soft", "models"}),
+    ("API", {"runner", "outcome", "batch", "rk2", "scipy_stepper", "sequential", "soft", "models"}),
     ("sweeps", {"sweep"}),
     ("tables", {"scenes", "figures", "closed_tables", "check", "checktable", "precision", "compare", "dem_table", "scores"}),
     ("plots", {"plotting"}),
     ("outputs", {"build", "docblocks", "render", "cli", "__main__"}),
 ]
 LEVEL = {m: i for i, (_, mods) in enumerate(LAYERS) for m in mods}
-STANDALONE = {"io", "render", "checktable", "scores", "lubrication", "validate"}   # no package imports
+STANDALONE = {"io", "render", "checktable", "scores", "validate", "result"}   # no package imports
 
 
 def _top(path):

@@ -8,9 +8,11 @@ from scipy.integrate import quad, solve_ivp
 
 from stokescradle import pairwise as pw
 from stokescradle import simulate
-from stokescradle.kinematics import CONTACT, FINAL, SEPARATE, TOUCH, Kin, Lim, Params
-from stokescradle.lubrication import f_scalar, phi_scalar
-from stokescradle.phases import pair
+from stokescradle import layout, runner
+from stokescradle.phases import pair, path
+from stokescradle.state import CONTACT, FINAL, H, INS, SEPARATE, TOUCH, V, Lim, State, new_state
+from stokescradle.system.coupling import couple, new_coupling
+from stokescradle.system.lubrication import f_scalar, phi_scalar
 
 CASES = [(k, hm, e) for hm in (0.005, 0.05, 0.1) for e in (0.5, 0.9, 1.0) for k in (1.001, 1.5, 4.0)]
 
@@ -27,14 +29,33 @@ def test_isolated_collision_equals_the_closed_forms_to_1e12(k, hm, e):
     assert r.e12_s == pytest.approx(float(pw.e12(St, hm, e)), rel=1e-12)
 
 
+class _End:
+    """The end of a phase, read the paper's way: t, h0 = h12, v0 = v12, h1, v1."""
+
+    def __init__(self, end):
+        self.kind, self.pair = end.kind, end.pair
+        k = end.kin
+        self.kin = type("Kin", (), dict(t=k.t, h0=k.x[H, 0], h1=k.x[H, 1], v0=k.x[V, 0], v1=k.x[V, 1]))
+
+
 def _phase(St, hf, h0, v0, h_min=0.05, Pg=None, outer=None):
     """One exact 1-D phase of pair 0 (the 1-2 pair; the 2-3 pair far away, its final speed
-    c = v23 + v12/2 zero, unless ``outer``)."""
-    P = Params(St, 1.0, hf if outer is None else outer[2], h_min, 0.0 if Pg is None else 1 / Pg, 0.0)
-    h1, v1 = (1e9, -0.5 * v0) if outer is None else outer[:2]
-    kin = Kin(0.0, h0, h1, v0, v1, 1, 0, -1)
-    end, _ = pair.pair_phase(P, kin, Lim(np.inf, True, False, 1e-13), np.empty((0, 5)), np.int64(0))
-    return end
+    c = v23 + v12/2 zero, unless ``outer`` = (h23, v23, hf23))."""
+    h1, v1, hf23 = (1e9, -0.5 * v0, hf) if outer is None else outer
+    u = np.array([[v0 + v1, v1, 0.0]])
+    arrays = dict(St=np.array([St]), radii=np.ones((1, 3)), masses=np.ones((1, 3)), films=np.array([[1.0, hf23]]),
+                  gaps=np.array([[h0, h1]]), velocities=u, h_min=np.array([[h_min, h_min]]),
+                  Pg=np.array([np.nan if Pg is None else Pg]), c_e=np.array([np.nan]), e_dry=np.ones((1, 2)),
+                  glued=np.zeros((1, 2)))
+    St_, pairs, spheres = runner.pack(arrays)
+    S = layout.scene(St_[0], pairs[0], spheres[0])
+    kin = layout.initial(pairs[0], new_state(2))
+    kin.f[INS, 0], kin.f[INS, 1] = 1, 0
+    C = new_coupling(2)
+    couple(S, kin.f, C)
+    end, _ = pair.pair_phase(S, C, kin, Lim(np.inf, True, False, 1e-13), new_state(2), np.empty((0, 5)),
+                             np.int64(0))
+    return _End(end)
 
 
 def _ode(St, h0, v0, stop, direction):
@@ -79,10 +100,10 @@ def test_stall_is_final_with_the_rest_gap_of_the_invariant():
     assert end.kind == FINAL and end.kin.v0 == 0.0
     assert K + phi_scalar(end.kin.h0, 1.0) == pytest.approx(0.0, abs=1e-14)
     # and the time to come within 1e-6 of the rest gap is the log-singular quadrature
-    L = pair.line(Params(St, 1.0, 1.0, 0.05, 0.0, 0.0), St, K, 1.0, h0, v0)
+    L = path.line(path.Crit(0.05, 0.0, 0.0), St, K, 1.0, h0, v0)
     h = L.h_star + 1e-6
     t_ode = _ode(St, h0, v0, h, -1)[0]
-    assert pair.time_to(L, h) == pytest.approx(t_ode, rel=1e-9)
+    assert path.time_to(L, h) == pytest.approx(t_ode, rel=1e-9)
 
 
 @pytest.mark.parametrize("St,Pg", [(2.0, 30.0), (5.0, 69.4 / 5.0), (8.0, 2.0), (1.2, 150.0)])

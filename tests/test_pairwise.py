@@ -4,7 +4,7 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from stokescradle import pairwise as pw
-from stokescradle.lubrication import approach_integral, film_integral, force_factor
+from stokescradle.system.lubrication import approach_integral, film_integral, force_factor
 
 
 def test_film_integral_is_the_antiderivative_of_the_force():

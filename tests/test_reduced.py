@@ -7,7 +7,7 @@ import pytest
 
 from reference_4d import collide
 from stokescradle import simulate
-from stokescradle.lubrication import energy
+from stokescradle.system.lubrication import energy
 
 SCENES = {   # figures 3, 6, 9, 13, 14 and 15: points without chatter (the reference has no glue)
     "fig03": [dict(St=St, h_min=0.05) for St in (4.0, 8.0)],

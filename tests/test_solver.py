@@ -6,8 +6,7 @@ import pytest
 
 from stokescradle import pairwise as pw
 from stokescradle import simulate
-from stokescradle.contact import doublet_collision
-from stokescradle.lubrication import energy, invariants
+from stokescradle.system.lubrication import energy, invariants
 
 CASES = [(St, hm, e) for hm in (0.01, 0.05, 0.1) for e in (0.5, 0.9, 1.0) for St in (1.005, 1.5, 3.0)]
 
@@ -93,6 +92,11 @@ def test_isolated_pair_below_St_c_never_touches():
     assert r.first("12", "contact") > r.first("23", "touch") > 100.0
 
 
+def doublet_collision(v12, e_dry):
+    """Eq. (6.5a,b): sphere 1 hits the resting 2-3 doublet, two collisions (4.3) in sequence."""
+    return ((1.0 + e_dry) ** 2 / 4.0 - e_dry) * v12, -e_dry * (1.0 + e_dry) * v12 / 2.0
+
+
 def test_doublet_chain_is_eq_65():
     r = simulate(St=3.0, Pg=69.4 / 3, e_dry=0.99, hf23=1534 / 412, h23_0=10 / 412, doublet=True)
     i = int(np.nonzero(np.diff(r.t) == 0)[0][0])
@@ -148,7 +152,7 @@ def test_three_body_events_match_an_independent_solver():
     assert ours == pytest.approx(times, rel=1e-9)
     # After the 2-3 separation the stalling 1-2 film still pulls on sphere 2; the reference's
     # final v23 follows from its own state by the invariants: (K2 + K1/2)/St with Phi23 = 0.
-    from stokescradle.lubrication import phi_scalar
+    from stokescradle.system.lubrication import phi_scalar
     K1, K2 = St * y[2] - phi_scalar(y[0], 1.0), St * y[3] + phi_scalar(y[0], 1.0) / 2
     assert r.e23 == pytest.approx(-(K2 + K1 / 2) / St, rel=1e-9)
 

@@ -46,9 +46,9 @@ def test_the_zero_rule_does_not_swallow_a_real_speed():
 
 
 def test_a_zero_after_an_integrated_phase_is_decided_by_convergence():
-    """The dry-cradle limit (St = 1e4, e_dry = 1, simultaneous): the 1-2 pair ends at rest just
+    """The dry-cradle limit (St = 1e5, e_dry = 1, simultaneous): the 1-2 pair ends at rest just
     inside its film edge with a speed of round-off size out of the coupled phases; rerun with the
     tolerances 1000 times tighter, it shrinks: zero, NC."""
-    r = simulate(St=1e4, h_min=0.05, e_dry=1.0, record=False)
+    r = simulate(St=1e5, h_min=0.05, e_dry=1.0, record=False)
     assert r.outcome == "NC" and r.reason == "certified" and r.zero == "converged" and r.e12 == 0.0
     assert r.e23 == pytest.approx(1.0, abs=1e-3)

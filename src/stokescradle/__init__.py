@@ -1,13 +1,16 @@
-"""stokescradle: rectilinear collisions of three wetted spheres (Davis 2019, J. Fluid Mech.).
+"""stokescradle: rectilinear collisions of wetted spheres (Davis 2019, J. Fluid Mech.), the paper's
+three as a chain of N = 3.
 
 The public names are imported on first use (PEP 562), so that importing one module of the package
 (``stokescradle.pairwise``, say) loads that module and what it imports, not the solver.
 """
 import importlib
 
-__version__ = "0.2.0"
-_WHERE = {"simulate": "outcome", "Result": "outcome", "simulate_many": "batch", "critical_St": "sweep",
-          "Collision": "params", "Physical": "params", "Settings": "params", "PRESETS": "params"}
+__version__ = "0.3.0"
+_WHERE = {"simulate": "outcome", "simulate_chain": "outcome", "Result": "result",
+          "simulate_many": "batch", "simulate_chains": "batch", "critical_St": "sweep",
+          "Collision": "params", "Chain": "params", "Physical": "params", "Settings": "params",
+          "PRESETS": "params"}
 __all__ = sorted(_WHERE) + ["__version__"]
 
 

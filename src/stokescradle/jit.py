@@ -40,7 +40,7 @@ def compiled_sources() -> list[Path]:
     keep = []
     for path in sorted(_PACKAGE.rglob("*.py")):
         text = path.read_text()
-        if "@jit" in text or path.name in ("tableau.py", "lubrication.py"):
+        if "@jit" in text or "= jit(" in text or path.name in ("tableau.py", "lubrication.py"):
             keep.append(path)
     return keep
 

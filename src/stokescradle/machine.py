@@ -1,37 +1,40 @@
 """The one phase machine: which phase comes next, hard contacts, the bookkeeping, a certain end.
 
-Compiled (numba).  A collision is a sequence of phases (:mod:`stokescradle.phases`), each
-modelled with the least that is exact for it: free flight (closed form), one pair in its film
-(the 1-D relation (5.3) and one quadrature), both in their films (the reduced system, integrated
-by Dormand-Prince 5(4)).  Between phases :func:`transition` applies what ended the phase:
+Compiled (numba).  A collision of a chain is a sequence of phases (:mod:`stokescradle.phases`),
+each modelled with the least that is exact for it: free flight (closed form), one pair in its film
+(the 1-D relation (5.3) and one quadrature), two or more in their films (the reduced system,
+integrated by Dormand-Prince 5(4), or by a scipy solver as a stepper of this same loop:
+:func:`machine_for`).  Between phases :func:`transition` applies what ended the phase:
 
-* a pair's films touch or part: its ``in`` flag (a pair whose criterion already holds where its
+* a pair's films touch or part: its ``ins`` flag (a pair whose criterion already holds where its
   films touch, e.g. v/h**2 >= Pg, makes contact at that instant);
-* contact: the hard-sphere collision (4.3), then, in turn, that of any pair left at its contact
-  gap and closing (:func:`chain`; for the glued 2-3 doublet of §6.4 this chain is exactly
-  Eq. 6.5).  Resting contact: a pair pushed shut by its neighbour's film (the neighbour inside
-  its film and closing after the collision) and approaching at most ``v_rest`` is glued at its
-  gap by a perfectly inelastic collision, the limit of its chatter (ERRATA); the other pair then
-  moves against the doublet with (4/3) St, and the glue holds until that pair collides.  If the
-  chain alternates between the two pairs with speeds shrinking geometrically (the inelastic
-  collapse of three bodies, e_dry < 7 - 4 sqrt 3), its limit, both pairs shut and at rest, is
-  taken once the speeds fall below 1e-15 of their start;
-* bookkeeping: the events, e12 at the first separation of the 1-2 pair (``e12_s``) and whether,
-  after the first contact, both pairs were out of their films at once (the ``FS/`` prefix).
+* contact: the hard-sphere impulse (4.3) (:func:`stokescradle.system.contact.impulse`), then, in
+  turn, that of any pair left at its contact gap and closing (:func:`chain`; for the glued 2-3
+  doublet of §6.4 this chain is exactly Eq. 6.5).  Resting contact: a pair approaching at most
+  ``v_rest`` that would be pushed shut by its neighbours' films once glued (its contact force
+  positive, :mod:`stokescradle.system.coupling`) is glued at its gap by a perfectly inelastic
+  impulse, the limit of its chatter; it moves with its body until a contact of its own (a
+  neighbour's impulse makes it close) or until its contact force turns tensile (RELEASE), and a
+  run certified at rest keeps it.  If a chain alternates between pairs with speeds shrinking
+  geometrically (the inelastic collapse, e_dry < 7 - 4 sqrt 3 for three spheres), its limit, the
+  pairs of the chain shut and at rest, is taken once their speeds fall below 1e-15 of the start;
+* bookkeeping: the events, each pair's speed when it first separates (``e_s``; e12_s for the 1-2
+  pair) and whether, after the first contact, every pair was out of its film at once (the ``FS/``
+  prefix).
 
 The run ends when a phase proves that nothing can happen again (FINAL): no pair closing in free
-flight; the moving pair of a 1-D phase stalling in its film while the other never returns; the
-FA certificate of the coupled phase.  The final speeds follow exactly (from the invariants).
+flight; the moving pair of a 1-D phase stalling in its film while no other pair comes; the
+at-rest certificate of the coupled phase.  The final speeds follow exactly (from the invariants).
 
 Exact zeros.  A final relative speed that is zero in exact arithmetic comes out of the arithmetic
 as a few units of round-off (figure 9 at St = 8: with e_dry = 1 and equal films the pairwise
-closed forms (5.13), (5.20) give v2 = v1 exactly after the 2-3 collision, ERRATA).  A pair closing
-at such a speed would return only after ~1e15 time units.  The rule: a decisive speed (one whose
+closed forms (5.13), (5.20) give v2 = v1 exactly after the 2-3 collision).  A pair closing at
+such a speed would return only after ~1e15 time units.  The rule: a decisive speed (one whose
 sign decides whether a pair ever returns) of magnitude at most ``res`` is zero, where
 
 * if every phase so far was closed form or quadrature, res = 1e3 eps M (M the largest
-  |K|/St + |Phi|/St + 1 of the run): speeds are algebraic in the invariants and gaps, which carry
-  only round-off and the quadrature's 1e-14, so the speed is zero to the arithmetic's resolution
+  1 + sum(|K| + |u|) / St of the run): speeds are algebraic in the invariants and gaps, which carry
+  only round-off and the quadrature's 1e-13, so the speed is zero to the arithmetic's resolution
   (certified, ``zero = "closed form"``);
 * if a phase was integrated, res = 100 (rtol + atol) M, and the zero is decided by a convergence
   test (:func:`run_many`): the collision is run again with rtol and atol 1000 times smaller; if the
@@ -47,27 +50,36 @@ from collections import namedtuple
 
 import numpy as np
 
+from . import layout
 from .jit import jit
-from .kinematics import (CONTACT, FINAL, SEALED, SEPARATE, ST_AMBIGUOUS, ST_CERTIFIED, ST_CHAIN,
-                         ST_MAX_EVENTS, ST_ZERO_UNDECIDED, TOUCH, Kin, Lim, Params, contact_gap,
-                         gap, inside, invariants, phi, speed)
-from .phases.coupled import integrated_phase
+from .phases.coupled import integrated_phase, new_work
 from .phases.free import free_phase
 from .phases.pair import pair_phase
 from .phases.record import put_row, put_state
+from .state import (CONTACT, FINAL, GLUE, H, INS, RELEASE, SEALED, SEPARATE, ST_AMBIGUOUS, ST_CERTIFIED,
+                    ST_CHAIN, ST_MAX_EVENTS, ST_ZERO_UNDECIDED, TOUCH, V, Lim, State, copy_into, n_inside,
+                    new_state)
+from .system.contact import contact_gap, impulse
+from .system.coupling import (LAM_L, LAM_R, NXT, PRV, contact_force, couple, force, invariants,
+                              new_coupling)
 
 #: tolerances and limits (validated by :class:`stokescradle.params.Settings`); ``exact_pairs``:
 #: 1-D phases by quadrature (True) or integrated (False, for comparison)
 Numerics = namedtuple("Numerics", "rtol atol v_rest t_max max_events max_steps max_step first_step "
-                                  "exact_pairs")
-Book = namedtuple("Book", "n_contacts contacted full_sep e12_s integrated scale")
+                                  "exact_pairs zero_factor")
+#: what happened so far: contacts, the first contact, full separation, each pair's speed at its
+#: first separation (``e_s``), whether a phase was integrated, the scale M of the zero rule
+Book = namedtuple("Book", "n_contacts contacted full_sep e_s integrated scale")
 #: what to record: the trajectory (``record``), continued to ``t_out`` after the end is certain
 #: (nan: to the end)
 Rec = namedtuple("Rec", "record t_out")
+#: the buffers of one run: states (two to alternate, the final phase's start, the final state),
+#: the coupling, the invariants (row 0) and u (row 1), the integrator's arrays
+Buffers = namedtuple("Buffers", "cur nxt first final C Ku W")
 #: one run; ``n_events``, ``n_states``, ``n_phases`` are the rows written to (or, beyond their
-#: length, wanted by) the caller's logs
-Run = namedtuple("Run", "status sep12 sep23 v12 v23 full_sep e12_s n_contacts t_end nfev steps "
-                        "zero decisive scale n_events n_states n_phases")
+#: length, wanted by) the caller's logs; ``final`` the limit state (or the state at the limit)
+Run = namedtuple("Run", "status full_sep n_contacts t_end nfev steps zero decisive scale n_events "
+                        "n_states n_phases final e_s")
 PHASE_KINDS = ("free", "pair", "glued", "coupled")
 FREE, PAIR, GLUED, COUPLED = range(4)
 MODELS = ("closed form", "quadrature", "DOP54", "scipy")
@@ -79,224 +91,329 @@ EPS = 2.220446049250313e-16
 
 
 @jit
-def phase_kind(kin):
-    if kin.glued >= 0:
-        return GLUED if inside(kin, 1 - kin.glued) != 0 else FREE
-    n = kin.in0 + kin.in1
-    return FREE if n == 0 else (PAIR if n == 1 else COUPLED)
+def new_buffers(n):
+    return Buffers(new_state(n), new_state(n), new_state(n), new_state(n), new_coupling(n), np.zeros((2, n)),
+                   new_work(n))
 
 
 @jit
-def at_contact(P, kin, r):
+def phase_kind(kin):
+    k = n_inside(kin)
+    if k == 0:
+        return FREE
+    if k >= 2:
+        return COUPLED
+    for p in range(kin.x.shape[1]):
+        if kin.f[GLUE, p] != 0:
+            return GLUED
+    return PAIR
+
+
+@jit
+def at_contact(S, kin, r):
     """Pair r is closing at (or, to rounding, past) its contact gap, or glued and pushed."""
-    v = speed(kin, r)
+    v = kin.x[V, r]
     if v <= 0.0:
         return False
-    return kin.glued == r or gap(kin, r) <= contact_gap(P, inside(kin, r) != 0, v) * (1.0 + 1e-12)
+    return kin.f[GLUE, r] != 0 or kin.x[H, r] <= contact_gap(S, r, kin.f[INS, r] != 0, v) * (1.0 + 1e-12)
 
 
 @jit
-def _with(kin, p, vp, vq, glued):
-    if p == 0:
-        return Kin(kin.t, kin.h0, kin.h1, vp, vq, kin.in0, kin.in1, glued)
-    return Kin(kin.t, kin.h0, kin.h1, vq, vp, kin.in0, kin.in1, glued)
+def _pushed_shut(S, C, kin, p):
+    """Whether pair p, glued after a perfectly inelastic impulse, would be pushed shut: its contact
+    force lam_l F_prv + lam_r F_nxt with the neighbours' speeds after that impulse (:func:`impulse`
+    with e = 0 adds v_p w / (w_p + w_p+1) to an adjacent pair)."""
+    j = kin.x[V, p] / (S.w[p] + S.w[p + 1])
+    N = 0.0
+    l, r = C.ci[PRV, p], C.ci[NXT, p]
+    if l >= 0:
+        N += C.cf[LAM_L, p] * force(S, l, kin.x[H, l], kin.x[V, l] + (j * S.w[p] if l == p - 1 else 0.0))
+    if r >= 0:
+        N += C.cf[LAM_R, p] * force(S, r, kin.x[H, r], kin.x[V, r] + (j * S.w[p + 1] if r == p + 1 else 0.0))
+    return N > 0.0
 
 
 @jit
-def chain(P, v_rest, kin, p, ev, n_ev):
+def _collapse(S, v, lo, hi):
+    """The limit of an inelastic collapse among pairs lo..hi (speeds ``v``, in place): their spheres
+    at one speed (the block's centre of mass), the pairs just outside the block by momentum."""
+    M, acc, part, total = 0.0, 0.0, 0.0, 0.0
+    for i in range(lo, hi + 2):
+        M += np.inf if S.w[i] == 0.0 else 1.0 / S.w[i]
+    for p in range(lo, hi + 1):              # u_lo - U: the mass right of each pair times its speed
+        part += np.inf if S.w[p] == 0.0 else 1.0 / S.w[p]
+        acc += v[p] * (1.0 if M == np.inf else (M - part) / M)
+        total += v[p]
+    if lo > 0:
+        v[lo - 1] += acc                     # u_{lo-1} - U = v_{lo-1} + (u_lo - U)
+    if hi + 1 < v.size:
+        v[hi + 1] += total - acc             # U - u_{hi+2} = v_{hi+1} + (U - u_{hi+1})
+    for p in range(lo, hi + 1):
+        v[p] = 0.0
+
+
+@jit
+def _next_at_contact(S, kin, p):
+    n = kin.x.shape[1]
+    for q in (p + 1, p - 1):
+        if 0 <= q < n and at_contact(S, kin, q):
+            return q
+    for q in range(n):
+        if at_contact(S, kin, q):
+            return q
+    return -1
+
+
+@jit
+def chain(S, C, v_rest, kin, p, ev, n_ev):
     """(4.3) at pair p, then at any pair left at its contact gap and closing, in turn (module
-    docstring).  Returns (kin, n_ev, contacts, ended): ``ended`` is False if the chain was still
-    going after MAX_CHAIN contacts."""
-    e = P.e_dry
-    start = max(abs(kin.v0), abs(kin.v1))
+    docstring); ``kin`` is changed in place, ``C`` follows its glue.  Returns (n_ev, contacts,
+    ended): ``ended`` is False if the chain was still going after MAX_CHAIN contacts."""
+    v = kin.x[V]
+    start, lo, hi = 0.0, p, p
+    for q in range(v.size):
+        start = max(start, abs(v[q]))
     for k in range(1, MAX_CHAIN + 1):
-        q = 1 - p
-        vb, vq = speed(kin, p), speed(kin, q) + 0.5 * (1.0 + e) * speed(kin, p)
-        if kin.glued != p and vb <= v_rest and inside(kin, q) != 0 and vq > 0.0:
-            kin = _with(kin, p, 0.0, speed(kin, q) + 0.5 * vb, p)      # (4.3) with e_dry = 0
+        lo, hi = min(lo, p), max(hi, p)
+        if kin.f[GLUE, p] == 0 and v[p] <= v_rest and _pushed_shut(S, C, kin, p):
+            impulse(S, p, v, 0.0)            # resting contact: glued by (4.3) with e_dry = 0
+            v[p] = 0.0
+            kin.f[GLUE, p] = 1
         else:
-            kin = _with(kin, p, -e * vb, vq, -1 if kin.glued == p else kin.glued)
+            impulse(S, p, v, S.P[layout.E_DRY, p])
+            kin.f[GLUE, p] = 0
+        couple(S, kin.f, C)
         n_ev = put_row(ev, n_ev, kin.t, float(p), float(CONTACT))
-        if max(abs(kin.v0), abs(kin.v1)) <= 1e-15 * start:         # inelastic collapse: its limit
-            return Kin(kin.t, kin.h0, kin.h1, 0.0, 0.0, kin.in0, kin.in1, kin.glued), n_ev, k, True
-        if at_contact(P, kin, q):
-            p = q
-        elif not at_contact(P, kin, p):
-            return kin, n_ev, k, True
-    return kin, n_ev, MAX_CHAIN, False
+        big = 0.0
+        for q in range(lo, hi + 1):
+            big = max(big, abs(v[q]))
+        if hi > lo and big <= 1e-15 * start:     # inelastic collapse: its limit
+            _collapse(S, v, lo, hi)
+            return n_ev, k, True
+        p = _next_at_contact(S, kin, p)
+        if p < 0:
+            return n_ev, k, True
+    return n_ev, MAX_CHAIN, False
 
 
 @jit
-def _contacts(P, N, kin, p, book, ev, n_ev):
-    kin, n_ev, n, ended = chain(P, N.v_rest, kin, p, ev, n_ev)
-    book = Book(book.n_contacts + n, True, book.full_sep, book.e12_s, book.integrated, book.scale)
-    return kin, book, n_ev, RUNNING if ended else ST_CHAIN
+def _contacts(S, C, N, kin, p, book, ev, n_ev):
+    n_ev, n, ended = chain(S, C, N.v_rest, kin, p, ev, n_ev)
+    book = Book(book.n_contacts + n, True, book.full_sep, book.e_s, book.integrated, book.scale)
+    return book, n_ev, RUNNING if ended else ST_CHAIN
 
 
 @jit
-def _set_inside(kin, p, entered):
-    value = 1 if entered else 0
-    if p == 0:
-        return Kin(kin.t, kin.h0, kin.h1, kin.v0, kin.v1, value, kin.in1, kin.glued)
-    return Kin(kin.t, kin.h0, kin.h1, kin.v0, kin.v1, kin.in0, value, kin.glued)
+def _releases(S, C, kin, ev, n_ev):
+    """Glued pairs whose contact force is tensile come free (their gap and speed unchanged)."""
+    changed = True
+    while changed:
+        changed = False
+        for g in range(kin.x.shape[1]):
+            if kin.f[GLUE, g] != 0 and contact_force(S, C, g, kin.x[H], kin.x[V]) < 0.0:
+                kin.f[GLUE, g] = 0
+                couple(S, kin.f, C)
+                n_ev = put_row(ev, n_ev, kin.t, float(g), float(RELEASE))
+                changed = True
+    return n_ev
 
 
 @jit
-def transition(P, N, end, book, ev, n_ev):
-    """Apply what ended a phase (module docstring).  Returns (kin, book, n_ev, status); status
-    is RUNNING while the run goes on."""
+def transition(S, C, N, end, book, ev, n_ev):
+    """Apply what ended a phase (module docstring) to ``end.kin`` (in place); ``C`` follows its
+    glue.  Returns (book, n_ev, status); status is RUNNING while the run goes on."""
     kin, p, status = end.kin, end.pair, RUNNING
+    couple(S, kin.f, C)
     if end.kind == TOUCH:
-        kin = _set_inside(kin, p, end.kind == TOUCH)
+        kin.f[INS, p] = 1
         n_ev = put_row(ev, n_ev, kin.t, float(p), float(TOUCH))
-        if at_contact(P, kin, p):
-            kin, book, n_ev, status = _contacts(P, N, kin, p, book, ev, n_ev)
+        if at_contact(S, kin, p):
+            book, n_ev, status = _contacts(S, C, N, kin, p, book, ev, n_ev)
     elif end.kind == SEPARATE:
-        kin = _set_inside(kin, p, end.kind == TOUCH)
+        kin.f[INS, p] = 0
         n_ev = put_row(ev, n_ev, kin.t, float(p), float(SEPARATE))
-        e12_s = -kin.v0 if p == 0 and math.isnan(book.e12_s) else book.e12_s
-        full = book.full_sep or (book.contacted and inside(kin, 1 - p) == 0)
-        book = Book(book.n_contacts, book.contacted, full, e12_s, book.integrated, book.scale)
+        if math.isnan(book.e_s[p]):
+            book.e_s[p] = -kin.x[V, p]
+        out = True
+        for q in range(kin.x.shape[1]):
+            out = out and kin.f[INS, q] == 0
+        book = Book(book.n_contacts, book.contacted, book.full_sep or (book.contacted and out), book.e_s,
+                    book.integrated, book.scale)
     elif end.kind == CONTACT:
-        kin, book, n_ev, status = _contacts(P, N, kin, p, book, ev, n_ev)
+        book, n_ev, status = _contacts(S, C, N, kin, p, book, ev, n_ev)
+    elif end.kind == RELEASE:
+        kin.f[GLUE, p] = 0
+        couple(S, kin.f, C)
+        n_ev = put_row(ev, n_ev, kin.t, float(p), float(RELEASE))
     elif end.kind == FINAL:
         status = ST_AMBIGUOUS if end.zero > 0.0 and book.integrated else ST_CERTIFIED
     elif end.kind != SEALED:
         status = p
+    if status == RUNNING:
+        n_ev = _releases(S, C, kin, ev, n_ev)
     if status == RUNNING and n_ev > N.max_events:
         status = ST_MAX_EVENTS
-    return kin, book, n_ev, status
+    return book, n_ev, status
 
 
 @jit
-def resolution(P, N, kin, book):
-    """(res, book): the resolution of a decisive speed (module docstring) and the updated scale."""
-    K0, K1 = invariants(P, kin)
-    M = 1.0 + (abs(K0) + abs(K1) + abs(phi(kin.h0, 1.0)) + abs(phi(kin.h1, P.hf23))) / P.St
-    book = Book(book.n_contacts, book.contacted, book.full_sep, book.e12_s, book.integrated,
+def resolution(S, C, N, kin, book, Ku):
+    """(res, book): the resolution of a decisive speed (module docstring) and the updated scale;
+    ``Ku`` (2, n) is scratch, left holding the invariants and u of ``kin``."""
+    invariants(S, C, kin, Ku[1], Ku[0])
+    M = 1.0
+    for p in range(kin.x.shape[1]):
+        M += (abs(Ku[0, p]) + abs(Ku[1, p])) / S.St
+    book = Book(book.n_contacts, book.contacted, book.full_sep, book.e_s, book.integrated,
                 max(book.scale, M))
     if book.integrated:
-        return 100.0 * (N.rtol + N.atol) * book.scale, book
+        return N.zero_factor * (N.rtol + N.atol) * book.scale, book
     return 1e3 * EPS * book.scale, book
 
 
 @jit
-def start(P, h23_0, doublet):
-    """The state at t = 0 (§4): the 1-2 films touch, v12 = 1; the 2-3 pair at rest at h23_0."""
-    return Kin(0.0, 1.0, h23_0, 1.0, 0.0, 1, 1 if h23_0 <= P.hf23 else 0, 1 if doublet else -1)
-
-
-@jit
-def begin(P, h23_0, doublet, N, ev):
-    """(kin, book, n_ev, status) at t = 0 (§4): the 1-2 films touch, the 2-3 films too if
-    h23_0 <= hf23; a criterion met where the films touch (Pg <= 1) makes contact at once."""
-    kin = start(P, h23_0, doublet)
-    n_ev = put_row(ev, np.int64(0), 0.0, 0.0, float(TOUCH))
-    if kin.in1 != 0:
-        n_ev = put_row(ev, n_ev, 0.0, 1.0, float(TOUCH))
-    book = Book(np.int64(0), False, False, np.nan, False, 1.0)
+def begin(S, kin, C, N, ev):
+    """(book, n_ev, status) at t = 0 for the initial state ``kin`` (gaps, speeds, glue): a pair is
+    inside its film if its gap is at most its film (a touch at t = 0), and a criterion met there
+    (Pg <= 1) makes contact at once."""
+    n = kin.x.shape[1]
+    n_ev = np.int64(0)
+    for p in range(n):
+        kin.f[INS, p] = 1 if kin.x[H, p] <= S.P[layout.HF, p] else 0
+        if kin.f[INS, p] != 0:
+            n_ev = put_row(ev, n_ev, 0.0, float(p), float(TOUCH))
+    couple(S, kin.f, C)
+    book = Book(np.int64(0), False, False, np.full(n, np.nan), False, 1.0)
     status = RUNNING
-    for p in range(2):
-        if status == RUNNING and at_contact(P, kin, p):
-            kin, book, n_ev, status = _contacts(P, N, kin, p, book, ev, n_ev)
-    return kin, book, n_ev, status
-
-
-@jit
-def settle(P, N, end, integrated, book, ev, n_ev):
-    """(kin, book, n_ev, status) after a phase that ended with ``end`` (``integrated``: by an
-    integrator, which sets the resolution of decisive speeds, :func:`resolution`)."""
-    if integrated:
-        book = Book(book.n_contacts, book.contacted, book.full_sep, book.e12_s, True, book.scale)
-    return transition(P, N, end, book, ev, n_ev)
-
-
-@jit
-def _attempt(P, h23_0, doublet, N, rec, ev, tr, ph):
-    """One run of the machine (the state after it is final or a limit); with ``rec.record`` the
-    final phase is recorded once more, to ``rec.t_out``, after the end is certain."""
-    kin, book, n_ev, status = begin(P, h23_0, doublet, N, ev)
-    n_tr, n_ph, steps, nfev = np.int64(0), np.int64(0), np.int64(0), np.int64(0)
-    final, first, decisive, exact, replay = kin, kin, 0.0, N.exact_pairs, False
-    while status == RUNNING or replay:
-        res, book = resolution(P, N, kin, book)
-        lim = Lim(N.t_max, True, rec.record, res)
-        if replay:
-            kin, lim = first, Lim(rec.t_out if rec.t_out > final.t else final.t, False, True, 0.0)
-        first, n_first, kind = kin, n_tr, phase_kind(kin)
-        if kind == FREE:
-            end, n_tr = free_phase(P, kin, lim, tr, n_tr)
-            model = CLOSED
-        elif kind != COUPLED and exact:
-            end, n_tr = pair_phase(P, kin, lim, tr, n_tr)
-            model = QUADRATURE
-        else:
-            end, n_tr, steps, nfev = integrated_phase(P, N, kin, lim, tr, n_tr, steps, nfev)
-            model = DOP54
-        if replay:
-            n_tr = put_state(tr, n_tr, end.kin.t, end.kin.h0, end.kin.h1, end.kin.v0, end.kin.v1)
-            break
-        n_ph = put_row(ph, n_ph, kin.t, float(kind), float(model))
-        exact = N.exact_pairs or end.kind == SEALED
-        if end.kind == FINAL:
-            final, decisive, n_tr = end.kin, end.zero, n_first    # the final phase: replayed
-        elif rec.record:
-            n_tr = put_state(tr, n_tr, end.kin.t, end.kin.h0, end.kin.h1, end.kin.v0, end.kin.v1)
-        kin, book, n_ev, status = settle(P, N, end, model == DOP54, book, ev, n_ev)
-        replay = rec.record and (status == ST_CERTIFIED or status == ST_AMBIGUOUS)
-    return summary(final, kin, book, status, decisive, nfev, steps, n_ev, n_tr, n_ph)
+    for p in range(n):
+        if status == RUNNING and at_contact(S, kin, p):
+            book, n_ev, status = _contacts(S, C, N, kin, p, book, ev, n_ev)
+    if status == RUNNING:
+        n_ev = _releases(S, C, kin, ev, n_ev)
+    return book, n_ev, status
 
 
 @jit
 def summary(final, kin, book, status, decisive, nfev, steps, n_ev, n_tr, n_ph):
     """The :data:`Run` of a run that ended with ``status`` (``final``: the limit state)."""
-    sep12, sep23 = final.in0 == 0, final.in1 == 0
-    return Run(status, sep12, sep23, final.v0 if sep12 else 0.0, final.v1 if sep23 else 0.0,
-               book.full_sep, book.e12_s, book.n_contacts, final.t if status == ST_CERTIFIED else kin.t,
-               nfev, steps, 1 if decisive > 0.0 else 0, decisive, book.scale, n_ev, n_tr, n_ph)
+    return Run(status, book.full_sep, book.n_contacts, final.t if status == ST_CERTIFIED else kin.t, nfev,
+               steps, 1 if decisive > 0.0 else 0, decisive, book.scale, n_ev, n_tr, n_ph, final, book.e_s)
+
+
+@jit
+def _merged(r, r2, status, zero):
+    """Run r2 with the work of both runs and the given status and zero rule."""
+    return Run(status, r2.full_sep, r2.n_contacts, r2.t_end, r.nfev + r2.nfev, r.steps + r2.steps, zero,
+               r2.decisive, r2.scale, r2.n_events, r2.n_states, r2.n_phases, r2.final, r2.e_s)
 
 
 @jit
 def converged(r, r2):
-    """The outcome of the convergence test (module docstring): ``r`` ended ambiguous, ``r2`` is the
-    same collision with tolerances 1000 times tighter."""
-    status, zero = r2.status, r2.zero
-    if status == ST_AMBIGUOUS:
-        shrank = r2.decisive <= 0.1 * r.decisive or r2.decisive <= 1e3 * EPS * r2.scale
-        status, zero = (ST_CERTIFIED, 2) if shrank else (ST_ZERO_UNDECIDED, 0)
-    return Run(status, r2.sep12, r2.sep23, r2.v12, r2.v23, r2.full_sep, r2.e12_s, r2.n_contacts,
-               r2.t_end, r.nfev + r2.nfev, r.steps + r2.steps, zero, r2.decisive, r2.scale,
-               r2.n_events, r2.n_states, r2.n_phases)
+    """The convergence test (module docstring): ``r`` ended ambiguous, ``r2`` is the same run with
+    tolerances 1000 times tighter.  Returns (run, resolved): ``resolved`` when r2 was ambiguous too
+    but its decisive speed did not shrink, a real speed that a third run must let decide."""
+    if r2.status != ST_AMBIGUOUS:
+        return _merged(r, r2, r2.status, r2.zero), False
+    if r2.decisive <= 0.1 * r.decisive or r2.decisive <= 1e3 * EPS * r2.scale:
+        return _merged(r, r2, ST_CERTIFIED, 2), False
+    return _merged(r, r2, ST_ZERO_UNDECIDED, 0), r2.decisive <= 10.0 * r.decisive
 
 
 @jit
 def tighter(N):
     return Numerics(max(N.rtol / 1000.0, 100.0 * EPS), max(N.atol / 1000.0, 1e-300), N.v_rest,
-                    N.t_max, N.max_events, N.max_steps, N.max_step, N.first_step, N.exact_pairs)
-
-
-#: columns of the summaries written by :func:`run_many`
-INT_COLUMNS = ("status", "sep12", "sep23", "full_sep", "n_contacts", "zero", "steps", "n_events",
-               "n_states", "n_phases")
-FLOAT_COLUMNS = ("v12", "v23", "e12_s", "t_end", "nfev")
+                    N.t_max, N.max_events, N.max_steps, N.max_step, N.first_step, N.exact_pairs, N.zero_factor)
 
 
 @jit
-def run_many(Ps, h23_0, doublet, N, rec, ev, tr, ph, out_i, out_f):
-    """One collision to a certified end or a limit for every row of ``Ps`` (n, 6: the fields of
-    Params): the one compiled entry point.  Summaries go into ``out_i`` (INT_COLUMNS) and
-    ``out_f`` (FLOAT_COLUMNS); the logs ``ev`` (events), ``tr`` (states, if ``rec.record``) and
-    ``ph`` (phases) hold the last collision (pass empty ones for summaries only) and, when the
-    convergence test ran, its second run."""
-    for j in range(Ps.shape[0]):
-        P = Params(Ps[j, 0], Ps[j, 1], Ps[j, 2], Ps[j, 3], Ps[j, 4], Ps[j, 5])
-        r = _attempt(P, h23_0[j], doublet[j], N, rec, ev, tr, ph)
-        if r.status == ST_AMBIGUOUS:            # the convergence test (module docstring)
-            r = converged(r, _attempt(P, h23_0[j], doublet[j], tighter(N), rec, ev, tr, ph))
-        out_i[j, 0], out_i[j, 1], out_i[j, 2], out_i[j, 3] = r.status, r.sep12, r.sep23, r.full_sep
-        out_i[j, 4], out_i[j, 5], out_i[j, 6] = r.n_contacts, r.zero, np.int64(r.steps)
-        out_i[j, 7], out_i[j, 8], out_i[j, 9] = r.n_events, r.n_states, r.n_phases
-        out_f[j, 0], out_f[j, 1], out_f[j, 2], out_f[j, 3], out_f[j, 4] = r.v12, r.v23, r.e12_s, r.t_end, r.nfev
+def finer(N, decisive, scale):
+    """N with the zero rule's resolution below a tenth of ``decisive``: a speed that the
+    convergence test found resolved (steady under tighter tolerances) decides by its sign."""
+    factor = min(N.zero_factor, 0.1 * decisive / ((N.rtol + N.atol) * scale))
+    return Numerics(N.rtol, N.atol, N.v_rest, N.t_max, N.max_events, N.max_steps, N.max_step, N.first_step,
+                    N.exact_pairs, factor)
+
+
+def machine_for(integrated, model, compile=True):
+    """(attempt, run_many): the phase loop with ``integrated`` (the integrated phase, with the
+    signature of :func:`stokescradle.phases.coupled.integrated_phase`) as the stepper of the phases
+    that need one, recorded as ``model``.  With ``compile`` the loop is compiled (the DOP54
+    machine); without, it runs in Python and calls the compiled phases and transitions, so that a
+    scipy solver can be the stepper (:mod:`stokescradle.scipy_stepper`): one loop either way."""
+    deco = jit if compile else (lambda fn: fn)
+
+    @deco
+    def attempt(S, pairs, N, rec, ev, tr, ph, B):
+        """One run of the chain with parameters ``S`` and initial state from its rows ``pairs`` to a
+        certified end or a limit; with ``rec.record`` the final phase is recorded once more, to
+        ``rec.t_out``, after the end is certain."""
+        kin = layout.initial(pairs, B.cur)
+        book, n_ev, status = begin(S, kin, B.C, N, ev)
+        spare = B.nxt
+        n_tr, n_ph, steps, nfev = np.int64(0), np.int64(0), np.int64(0), np.int64(0)
+        final, decisive, exact, replay = copy_into(kin, B.final), 0.0, N.exact_pairs, False
+        first = B.first
+        while status == RUNNING or replay:
+            res, book = resolution(S, B.C, N, kin, book, B.Ku)
+            lim = Lim(N.t_max, True, rec.record, res)
+            if replay:
+                kin, lim = first, Lim(rec.t_out if rec.t_out > final.t else final.t, False, True, 0.0)
+            elif rec.record:
+                first = copy_into(kin, B.first)
+            n_first, kind = n_tr, phase_kind(kin)
+            couple(S, kin.f, B.C)
+            if kind == FREE:
+                end, n_tr = free_phase(S, kin, lim, spare, tr, n_tr)
+                used = CLOSED
+            elif kind != COUPLED and exact:
+                end, n_tr = pair_phase(S, B.C, kin, lim, spare, tr, n_tr)
+                used = QUADRATURE
+            else:
+                invariants(S, B.C, kin, B.Ku[1], B.Ku[0])
+                end, n_tr, steps, nfev = integrated(S, B.C, B.Ku[0], N, kin, lim, spare, tr, n_tr, steps, nfev,
+                                                    B.W)
+                used = model
+            if replay:
+                n_tr = put_state(tr, n_tr, end.kin.t, end.kin.x[H], end.kin.x[V])
+                break
+            n_ph = put_row(ph, n_ph, kin.t, float(kind), float(used))
+            exact = N.exact_pairs or end.kind == SEALED
+            if end.kind == FINAL:
+                final, decisive, n_tr = copy_into(end.kin, B.final), end.zero, n_first
+            elif rec.record:
+                n_tr = put_state(tr, n_tr, end.kin.t, end.kin.x[H], end.kin.x[V])
+            if used == model:
+                book = Book(book.n_contacts, book.contacted, book.full_sep, book.e_s, True, book.scale)
+            book, n_ev, status = transition(S, B.C, N, end, book, ev, n_ev)
+            kin, spare = end.kin, kin
+            replay = rec.record and (status == ST_CERTIFIED or status == ST_AMBIGUOUS)
+        if status != ST_CERTIFIED and status != ST_AMBIGUOUS:
+            final = copy_into(kin, B.final)
+        return summary(final, kin, book, status, decisive, nfev, steps, n_ev, n_tr, n_ph)
+
+    @deco
+    def run_many(St, pairs, spheres, N, rec, ev, tr, ph, summ, per_pair):
+        """One run to a certified end or a limit for every chain of the batch (:mod:`stokescradle.layout`),
+        summaries into ``summ`` and ``per_pair``; the logs ``ev`` (events), ``tr`` (states, if
+        ``rec.record``) and ``ph`` (phases) hold the last chain (pass empty ones for summaries only)
+        and, when the convergence test ran, its second run."""
+        B = new_buffers(pairs.shape[2])
+        for j in range(St.size):
+            S = layout.scene(St[j], pairs[j], spheres[j])
+            r = attempt(S, pairs[j], N, rec, ev, tr, ph, B)
+            if r.status == ST_AMBIGUOUS:            # the convergence test (module docstring)
+                N2 = tighter(N)
+                r2, resolved = converged(r, attempt(S, pairs[j], N2, rec, ev, tr, ph, B))
+                if resolved:                        # a real speed: a run that lets its sign decide
+                    r3 = attempt(S, pairs[j], finer(N2, r2.decisive, r2.scale), rec, ev, tr, ph, B)
+                    r2 = _merged(r2, r3, r3.status, r3.zero) if r3.status != ST_AMBIGUOUS else converged(r2, r3)[0]
+                r = r2
+            layout.write(r, summ[j], per_pair[j])
+
+    return attempt, run_many
+
+
+_, run_many = machine_for(integrated_phase, DOP54)
 
 
 def warm(part="all"):
@@ -304,20 +421,26 @@ def warm(part="all"):
     argument types the entry point passes them ("pair": the 1-D phase and the bookkeeping;
     "coupled": the integrated and the free phases), so that :mod:`stokescradle.jit` can compile
     the parts in parallel processes."""
-    P = Params(8.0, 1.0, 1.0, 0.05, 0.0, 0.0)
-    N = Numerics(1e-10, 1e-12, 1e-4, np.inf, 1e4, 2e5, np.inf, np.nan, True)
+    one = lambda a, b: [[a, b]]     # noqa: E731
+    St, pairs, spheres = layout.pack([8.0], dict(hf=one(1, 1), h0=one(1, 1), v0=one(1, 0), alpha=one(1, 1),
+                                                h_min=one(0.05, 0.05), inv_Pg=one(0, 0), c_e=one(0, 0),
+                                                e_dry=one(1, 1), glued=one(0, 0)), {"w": [[0.5, 0.5, 0.5]]})
+    N = Numerics(1e-10, 1e-12, 1e-4, np.inf, 1e4, 2e5, np.inf, np.nan, True, 100.0)
     ev, tr, ph = np.empty((4, 3)), np.empty((4, 5)), np.empty((4, 3))
-    kin, lim, zero = start(P, 1.0, False), Lim(np.inf, True, False, 1e-13), np.int64(0)
+    S, B = layout.scene(St[0], pairs[0], spheres[0]), new_buffers(2)
+    lim, zero = Lim(np.inf, True, False, 1e-13), np.int64(0)
     if part == "pair":
-        pair_phase(P, kin, lim, tr, zero)
-        kin, book, n_ev, status = begin(P, 1.0, False, N, ev)
-        end, _ = pair_phase(P, kin, lim, tr, zero)
-        settle(P, N, end, False, book, ev, n_ev)
-        resolution(P, N, kin, book)
+        kin = layout.initial(pairs[0], B.cur)
+        book, n_ev, status = begin(S, kin, B.C, N, ev)
+        end, _ = pair_phase(S, B.C, kin, lim, B.nxt, tr, zero)
+        transition(S, B.C, N, end, book, ev, n_ev)
+        resolution(S, B.C, N, kin, book, B.Ku)
     elif part == "coupled":
-        integrated_phase(P, N, kin, lim, tr, zero, zero, zero)
-        free_phase(P, kin, lim, tr, zero)
+        kin = layout.initial(pairs[0], B.cur)
+        begin(S, kin, B.C, N, ev)
+        invariants(S, B.C, kin, B.Ku[1], B.Ku[0])
+        integrated_phase(S, B.C, B.Ku[0], N, kin, lim, B.nxt, tr, zero, zero, zero, B.W)
+        free_phase(S, kin, lim, B.nxt, tr, zero)
     else:
-        out_i, out_f = np.zeros((1, len(INT_COLUMNS)), np.int64), np.zeros((1, len(FLOAT_COLUMNS)))
-        run_many(np.array([tuple(P)]), np.array([1.0]), np.array([False]), N, Rec(False, np.nan),
-                 ev, tr, ph, out_i, out_f)
+        summ, per_pair = layout.outputs(1, 2)
+        run_many(St, pairs, spheres, N, Rec(False, np.nan), ev, tr, ph, summ, per_pair)

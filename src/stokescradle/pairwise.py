@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 from scipy import integrate, optimize
 
-from .lubrication import approach_integral, phi_scalar
+from .system.lubrication import approach_integral, phi_scalar
 
 _QUAD = dict(epsabs=0.0, epsrel=1e-12, limit=400)
 

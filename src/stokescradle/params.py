@@ -161,6 +161,158 @@ class Collision:
             object.__setattr__(self, k, v)
         object.__setattr__(self, "doublet", doublet)
 
+    def chain(self) -> "Chain":
+        """The same collision as a :class:`Chain` of three equal spheres: films (1, hf23), gaps
+        (1, h23_0), sphere 1 at speed 1, the 2-3 pair glued if ``doublet``."""
+        return Chain(St=self.St, films=(1.0, self.hf23), gaps=(1.0, self.h23_0), h_min=self.h_min,
+                     e_dry=self.e_dry, Pg=self.Pg, c_e=self.c_e, glued=(False, self.doublet),
+                     rebound=self.rebound)
+
+
+def _sequence(name, value, size, default):
+    """``value`` (None: ``default``; a scalar: repeated) as a tuple of ``size`` floats."""
+    if value is None:
+        return tuple(default)
+    if np.ndim(value) == 0:
+        return (number(name, value),) * size
+    items = tuple(np.asarray(value, dtype=object).ravel())
+    if np.ndim(value) != 1 or len(items) != size:
+        per = "sphere" if name in _PER_SPHERE else "pair"
+        raise ValueError(f"{name}: {len(items)} values is out of range: {name} must have {size} (one per {per})")
+    return tuple(number(f"{name}[{k}]", x) for k, x in enumerate(items))
+
+
+_PER_SPHERE = ("radii", "masses", "velocities")
+_PER_PAIR = ("films", "gaps", "h_min", "e_dry", "glued")
+
+
+def _size(values: dict, N) -> int:
+    """The number of spheres, from ``N`` or the length of any sequence given."""
+    sizes = {}
+    if N is not None:
+        sizes["N"] = count("N", N)
+    for k, v in values.items():
+        if v is not None and np.ndim(v) == 1:
+            sizes[k] = len(v) + (0 if k in _PER_SPHERE else 1)
+    if not sizes:
+        raise ValueError("N: give the number of spheres N (>= 2), or radii, masses, velocities, films or gaps")
+    if len(set(sizes.values())) > 1:
+        raise ValueError("N: the lengths disagree: " + ", ".join(
+            f"{k} {s - (0 if k in _PER_SPHERE or k == 'N' else 1)}" for k, s in sizes.items())
+            + " (N spheres, N - 1 pairs)")
+    n = next(iter(sizes.values()))
+    check("N", n, n >= 2, ">= 2 (a chain of spheres; the last may be a wall)")
+    return n
+
+
+@dataclass(frozen=True)
+class Chain:
+    """A chain of N >= 2 spheres in a line, dimensionless on the first pair's scales (§4),
+    validated on construction.
+
+    ``St`` > 0: the Stokes number m_12 V / (6 pi mu a_12**2) of the first pair (its reduced mass
+    and radius; V the velocity scale, the first pair's initial closing speed with the default
+    ``velocities``).  Per sphere (N values, relative to sphere 1, which is normalised to 1):
+    ``radii`` (default 1), ``masses`` (default radii**3: one density), ``velocities`` (in units of
+    V; default sphere 1 at 1, the others at rest).  The last sphere may be a plane wall: radius
+    and mass inf.  Per pair (N - 1 values, or one for all): ``films`` the combined film thickness
+    in units of the first pair's (films[0] = 1, default 1), ``gaps`` the initial solid gap
+    (default: the films, i.e. films touching; a larger gap is an air gap), ``h_min`` the roughness
+    gap (6.2), ``e_dry`` in (0, 1], ``glued`` (the pair starts glued, the doublet of §6.4; its
+    spheres must start at one speed).  ``Pg`` (6.7) and ``c_e`` (6.3) are the first pair's groups;
+    pair p's follow from its reduced radius (:mod:`stokescradle.system.geometry`).  One criterion,
+    or several with ``rebound="largest"`` (§6.3).  A pair that is not glued must start with its gap
+    above its roughness gap.
+    """
+
+    St: float
+    radii: tuple | None = None
+    masses: tuple | None = None
+    films: tuple | None = None
+    gaps: tuple | None = None
+    velocities: tuple | None = None
+    h_min: object = None
+    e_dry: object = 1.0
+    Pg: float | None = None
+    c_e: float | None = None
+    glued: tuple | None = None
+    rebound: str = "single"
+    N: int | None = None
+
+    def __post_init__(self):
+        raw = {k: getattr(self, k) for k in _PER_SPHERE + _PER_PAIR}
+        N = _size(raw, self.N)
+        n = N - 1
+        St = number("St", self.St)
+        check("St", St, St > 0 and math.isfinite(St), "> 0 and finite")
+        radii = _sequence("radii", self.radii, N, (1.0,) * N)
+        masses = _sequence("masses", self.masses, N, tuple(r ** 3 for r in radii))
+        _check_spheres(radii, masses)
+        radii, masses = tuple(r / radii[0] for r in radii), tuple(m / masses[0] for m in masses)
+        films = _sequence("films", self.films, n, (1.0,) * n)
+        for k, x in enumerate(films):
+            check(f"films[{k}]", x, x > 0 and math.isfinite(x), "> 0 and finite")
+        check("films[0]", films[0], films[0] == 1.0, "1: lengths are in units of the first pair's film")
+        gaps = _sequence("gaps", self.gaps, n, films)
+        velocities = _sequence("velocities", self.velocities, N, (1.0,) + (0.0,) * n)
+        for k, x in enumerate(velocities):
+            check(f"velocities[{k}]", x, math.isfinite(x), "finite")
+        e_dry = _sequence("e_dry", self.e_dry, n, ())
+        for k, x in enumerate(e_dry):
+            check(f"e_dry[{k}]" if np.ndim(self.e_dry) else "e_dry", x, 0 < x <= 1, "in (0, 1]")
+        glued = tuple(flag(f"glued[{k}]", g) for k, g in enumerate(self.glued)) if self.glued is not None \
+            else (False,) * n
+        if len(glued) != n:
+            raise ValueError(f"glued: {len(glued)} values is out of range: glued must have {n} (one per pair)")
+        h_min = None if self.h_min is None else _sequence("h_min", self.h_min, n, ())
+        Pg = None if self.Pg is None else positive("Pg", self.Pg)
+        c_e = None if self.c_e is None else positive("c_e", self.c_e)
+        _check_criteria(h_min, Pg, c_e, self.rebound, np.ndim(self.h_min) > 0)
+        _check_gaps(gaps, h_min, glued, velocities)
+        values = dict(St=St, radii=radii, masses=masses, films=films, gaps=gaps, velocities=velocities,
+                      e_dry=e_dry, glued=glued, h_min=h_min, Pg=Pg, c_e=c_e, N=N)
+        for k, v in values.items():
+            object.__setattr__(self, k, v)
+
+    @property
+    def wall(self) -> bool:
+        return math.isinf(self.masses[-1])
+
+
+def _check_spheres(radii, masses):
+    N = len(radii)
+    for name, xs in (("radii", radii), ("masses", masses)):
+        for k, x in enumerate(xs):
+            check(f"{name}[{k}]", x, x > 0 and not math.isnan(x), "> 0 (inf for a wall, the last sphere only)")
+            if math.isinf(x) and k != N - 1:
+                raise ValueError(f"{name}[{k}] = inf is out of range: only the last sphere may be a wall")
+    if math.isinf(radii[-1]) != math.isinf(masses[-1]):
+        raise ValueError(f"radii[{N - 1}]/masses[{N - 1}]: a wall has infinite radius and mass, a sphere "
+                         "finite ones (give both inf, or neither)")
+
+
+def _check_criteria(h_min, Pg, c_e, rebound, per_pair):
+    choice("rebound", rebound, ("single", "largest"))
+    given = [k for k, v in (("h_min", h_min), ("Pg", Pg), ("c_e", c_e)) if v is not None]
+    if not given:
+        raise ValueError("h_min/Pg: give a rebound criterion: h_min > 0, or Pg > 0 (or c_e > 0)")
+    if len(given) > 1 and rebound != "largest":
+        raise ValueError(f"h_min/Pg: give only one of {given}, or rebound='largest' to apply the largest "
+                         "critical gap of §6.3")
+    for k, x in enumerate(h_min or ()):
+        check(f"h_min[{k}]" if per_pair else "h_min", x, 0 < x and math.isfinite(x), "> 0 and finite")
+
+
+def _check_gaps(gaps, h_min, glued, velocities):
+    for k, (g, glue) in enumerate(zip(gaps, glued)):
+        check(f"gaps[{k}]", g, g > 0 and math.isfinite(g), "> 0 and finite")
+        if h_min is not None and not glue and not g > h_min[k]:
+            raise ValueError(f"gaps[{k}] = {g!r} is out of range: gaps[{k}] must be > h_min = {h_min[k]!r}: "
+                             "the pair would start past its contact gap (or glue it)")
+        if glue and velocities[k] != velocities[k + 1]:
+            raise ValueError(f"glued[{k}]: a glued pair's spheres move as one: velocities[{k}] = "
+                             f"{velocities[k]!r} and velocities[{k + 1}] = {velocities[k + 1]!r} must be equal")
+
 
 @dataclass(frozen=True)
 class Physical:

@@ -7,7 +7,7 @@ located within the step); the run stops at a fixed final time ``T`` and the outc
 the final state: a pair is separated if its gap is beyond its film ("both pairs separate beyond
 their liquid layers", §4), with the prefix ``FS/`` if both gaps were beyond their films at some
 step after the first contact and the final state is not FS.  Force law and criteria are those of
-:mod:`stokescradle.kinematics`; only the numerics differ.  Compiled: the paper check and its
+:mod:`stokescradle.system`; only the numerics differ.  Compiled: the paper check and its
 (dt, T) scan run it thousands of times at 10^4 steps each.
 """
 from __future__ import annotations
@@ -17,12 +17,19 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import runner
 from .jit import jit
-from .kinematics import CONTACT, KINDS, SEPARATE, TOUCH, Params, f, film, h_crit
-from .outcome import PAIRS, label, machine_params
+from .layout import E_DRY, HF
+from .layout import scene as layout_scene
 from .params import Collision
 from .phases.record import put_row
+from .result import label
+from .state import CONTACT, KINDS, SEPARATE, TOUCH
+from .system.contact import h_crit
+from .system.forces import f_jit as f
 from .validate import check, choice, positive
+
+PAIRS = ("12", "23")
 
 
 @dataclass(frozen=True)
@@ -50,12 +57,13 @@ _SCHEMES = {  # explicit Runge-Kutta tableaux (a, b) of the fixed-step methods, 
 def deriv(P, glued, y):
     """(2.4), (4.1) for y = (h12, h23, v12, v23); with pair ``glued`` held shut the other pair
     moves against the doublet, (4/3) St dv/dt = -v f (§6.4)."""
+    hf23 = P.P[HF, 1]
     if glued < 0:
-        a, b = y[2] * f(y[0], 1.0), y[3] * f(y[1], P.hf23)
+        a, b = y[2] * f(y[0], 1.0), y[3] * f(y[1], hf23)
         return (-y[2], -y[3], (-a + 0.5 * b) / P.St, (-b + 0.5 * a) / P.St)
     if glued == 1:
         return (-y[2], 0.0, -0.75 * y[2] * f(y[0], 1.0) / P.St, 0.0)
-    return (0.0, -y[3], 0.0, -0.75 * y[3] * f(y[1], P.hf23) / P.St)
+    return (0.0, -y[3], 0.0, -0.75 * y[3] * f(y[1], hf23) / P.St)
 
 
 @jit
@@ -84,11 +92,11 @@ def _step(P, glued, y, dt, A, b, ks, yi):
 
 @jit
 def _run(P, h23_0, doublet, dt, n, A, b, ev):
-    e = P.e_dry
+    e = P.P[E_DRY, 0]
     y = (1.0, h23_0, 1.0, 0.0)
     glued = 1 if doublet else -1
     n_ev = np.int64(0)
-    inside = np.array([True, h23_0 < film(P, 1)])
+    inside = np.array([True, h23_0 < P.P[HF, 1]])
     h, v = np.empty(2), np.empty(2)
     ks, yi = np.empty((b.size, 4)), np.empty(4)
     contacted = full_sep = False
@@ -99,16 +107,16 @@ def _run(P, h23_0, doublet, dt, n, A, b, ev):
         n_clamped += c + (1 if y1[0] <= 0.0 or y1[1] <= 0.0 else 0)
         h[0], h[1], v[0], v[1] = max(y1[0], 1e-12), max(y1[1], 1e-12), y1[2], y1[3]
         for p in range(2):
-            now = h[p] < film(P, p)
+            now = h[p] < P.P[HF, p]
             if now != inside[p]:
                 n_ev = put_row(ev, n_ev, t, float(p), float(TOUCH if now else SEPARATE))
                 inside[p] = now
         full_sep = full_sep or (contacted and not inside[0] and not inside[1])
         for p in range(2):
             q = 1 - p
-            if v[p] > 0 and (glued == p or h[p] <= h_crit(P, v[p])):
+            if v[p] > 0 and (glued == p or h[p] <= h_crit(P, p, v[p])):
                 if glued != p:
-                    penetration = max(penetration, 1.0 - h[p] / h_crit(P, v[p]))
+                    penetration = max(penetration, 1.0 - h[p] / h_crit(P, p, v[p]))
                 v[p], v[q] = -e * v[p], v[q] + 0.5 * (1.0 + e) * v[p]          # (4.3)
                 n_ev = put_row(ev, n_ev, t, float(p), float(CONTACT))
                 contacted = True
@@ -125,7 +133,8 @@ def simulate_rk2(c: Collision, dt=0.01, T=20.0, scheme="midpoint") -> RK2Result:
     dt, T = positive("dt", dt), positive("T", T)
     check("dt", dt, dt <= T, f"<= T = {T!r}")
     A, b = _SCHEMES[choice("scheme", scheme, tuple(_SCHEMES))]
-    P = Params(*machine_params(c))
+    St, pairs, spheres = runner.pack(runner.chain_arrays([c.chain()]))
+    P = layout_scene(St[0], pairs[0], spheres[0])
     ev = np.empty((4096, 3))
     while True:
         y, full_sep, n_clamped, penetration, n_ev = _run(P, float(c.h23_0), bool(c.doublet), float(dt),
@@ -135,5 +144,5 @@ def simulate_rk2(c: Collision, dt=0.01, T=20.0, scheme="midpoint") -> RK2Result:
         ev = np.empty((n_ev, 3))
     sep = (y[0] >= 1.0, y[1] >= c.hf23)
     events = tuple((float(t), PAIRS[int(p)], KINDS[int(k)]) for t, p, k in ev[:n_ev])
-    return RK2Result(label(True, *sep, full_sep), abs(y[2]) if sep[0] else 0.0, abs(y[3]) if sep[1] else 0.0,
+    return RK2Result(label(True, sep, full_sep), abs(y[2]) if sep[0] else 0.0, abs(y[3]) if sep[1] else 0.0,
                      events, int(n_clamped), float(penetration), tuple(float(x) for x in y))

@@ -1,24 +1,25 @@
-"""The sequential-binary model: a three-sphere collision as a series of isolated two-body wet
+"""The sequential-binary model: a collision of a chain as a series of isolated two-body wet
 collisions, applied in the order the pairs meet (Donahue et al. 2010b), each by the closed forms
 of §5.2.  An approximation to compare with, not the paper's model.
 
 Each binary collision is instantaneous and happens where the two bodies' films touch, with their
-closing speed w.  Its Stokes number is the pair's momentum number: St_eff w, St_eff = St times
-the ratio of the pair's reduced mass to that of two single spheres (4/3 St for a sphere against a
-glued doublet, as in §6.4); lengths are on the pair's film hf, so its contact gap is h_min / hf
-(5.16).  Then (5.5)-(5.11): the pair separates at e_wet w with
+closing speed w.  On its own scales (lengths on the pair's film hf, force on its reduced radius,
+:mod:`stokescradle.system.geometry`) its Stokes number is P = St (m_eff / m_12) w / alpha, m_eff the
+reduced mass of the two bodies (4/3 St for a sphere against a glued doublet of equal spheres, as
+in §6.4), and its contact gap h_min / hf (5.16).  Then (5.5)-(5.11): the pair separates at
+e_wet w with
 
-    e_wet = e_dry (1 - St_s / (St_eff w)),  St_s = St_c (1 + e_dry) / e_dry,
+    e_wet = e_dry (1 - St_s / P),  St_s = St_c (1 + e_dry) / e_dry,
 
-or, when St_eff w <= St_s, sticks: the two move on as one rigid body (momentum exact), as the
-doublet of §6.4 does, and a later collision is between that body and the third sphere.  With the
-glass criterion the contact gap is where v / h**2 = Pg hf**2 / w first holds (the figure 16
-closed form, :func:`stokescradle.pairwise.glass_e12`).  Elastohydrodynamic contact (c_e) has no
-closed form here and is refused.
+or, when P <= St_s, sticks: the two move on as one rigid body (momentum exact), as the doublet of
+§6.4 does, and a later collision is between that body and its neighbour.  With the glass criterion
+the contact gap is where v / h**2 = Pg_p hf**2 / w first holds (the figure 16 closed form,
+:func:`stokescradle.pairwise.glass_e12`).  Elastohydrodynamic contact (c_e) has no closed form here
+and is refused.
 
-The result has the fields of :class:`stokescradle.Result`; the outcome labels are the exact
-model's (a pair is separated when it ends out of its film, whatever its speed), and ``phases`` lists one
-``("binary", "closed form")`` entry per collision.
+The result has the fields of :class:`stokescradle.result.Result`; the outcome labels are the exact
+model's (a pair is separated when it ends out of its film, whatever its speed), and ``phases``
+lists one ``("binary", "closed form")`` entry per collision.
 """
 from __future__ import annotations
 
@@ -27,38 +28,35 @@ import math
 import numpy as np
 
 from . import pairwise as pw
-from .outcome import PAIRS, label
-from .params import Collision, Settings
+from .params import Chain, Settings
+from .result import ModelRun, label, pair_names
+from .system import geometry
 
 #: a closing speed this small is round-off of the closed forms (e_dry = 1 with equal films gives
 #: sphere 2 exactly sphere 1's speed after the 2-3 collision): zero, as in the exact model
 ZERO = 1e-12
 
 
-def _e_wet(c: Collision, P, w, hf):
-    """e_wet of an isolated binary collision with momentum number P = St_eff w, approach w."""
-    if c.Pg is not None:
-        return float(pw.glass_e12(P, c.Pg * hf * hf / w, c.e_dry))
-    return float(pw.e12(P, c.h_min / hf, c.e_dry))
-
-
 class _Bodies:
-    """Three spheres on a line, gaps h[0] (1-2) and h[1] (2-3), velocities u, glue flags."""
+    """A chain's spheres on a line: gaps h (per pair), sphere velocities u, glue flags."""
 
-    def __init__(self, c: Collision):
-        self.c, self.u = c, np.array([1.0, 0.0, 0.0])
-        self.h = np.array([1.0, c.h23_0])
-        self.hf = np.array([1.0, c.hf23])
-        self.glued = [False, bool(c.doublet)]
+    def __init__(self, c: Chain):
+        self.c, self.u = c, np.array(c.velocities, float)
+        self.M = np.array(c.masses, float)
+        self.h, self.hf = np.array(c.gaps, float), np.array(c.films, float)
+        self.glued = list(c.glued)
+        g = geometry.pairs(c.radii, c.masses)
+        self.alpha, self.a = g["alpha"], g["a"]
+        self.m0 = float(g["m"][0])
 
     def body(self, sphere):
         """The spheres moving as one with ``sphere`` (glued neighbours)."""
-        members = [sphere]
-        while members[0] > 0 and self.glued[members[0] - 1]:
-            members.insert(0, members[0] - 1)
-        while members[-1] < 2 and self.glued[members[-1]]:
-            members.append(members[-1] + 1)
-        return members
+        lo = hi = sphere
+        while lo > 0 and self.glued[lo - 1]:
+            lo -= 1
+        while hi < len(self.u) - 1 and self.glued[hi]:
+            hi += 1
+        return list(range(lo, hi + 1))
 
     def closing(self, p):
         return self.u[p] - self.u[p + 1]
@@ -67,16 +65,28 @@ class _Bodies:
         return not self.glued[p] and (self.h[p] > self.hf[p] or (self.h[p] == self.hf[p] and self.closing(p) <= 0))
 
 
+def _e_wet(c: Chain, b: _Bodies, p, P, w):
+    """e_wet of pair p's isolated binary collision with momentum number P, approach w."""
+    hf = b.hf[p]
+    if c.Pg is not None:
+        Pg_p = c.Pg * b.a[0] / b.a[p]
+        return float(pw.glass_e12(P, Pg_p * hf * hf / w, c.e_dry[p]))
+    return float(pw.e12(P, c.h_min[p] / hf, c.e_dry[p]))
+
+
 def _collide(b: _Bodies, p):
     """The binary collision of pair p: the body of sphere p against that of sphere p + 1."""
     c, w = b.c, b.closing(p)
     left, right = b.body(p), b.body(p + 1)
-    Ml, Mr = len(left), len(right)
-    St_eff = c.St * 2.0 * Ml * Mr / (Ml + Mr)
-    V = (Ml * b.u[p] + Mr * b.u[p + 1]) / (Ml + Mr)
-    sep = _e_wet(c, St_eff * w, w, b.hf[p]) * w
-    b.u[left] = V - sep * Mr / (Ml + Mr)
-    b.u[right] = V + sep * Ml / (Ml + Mr)
+    Ml, Mr = b.M[left].sum(), b.M[right].sum()
+    m_eff = float(geometry.reduced(Ml, Mr))
+    sep = _e_wet(c, b, p, c.St * (m_eff / b.m0) * w / b.alpha[p], w) * w
+    if math.isinf(Mr):
+        b.u[left] = b.u[p + 1] - sep          # against the wall: the wall does not move
+    else:
+        V = (Ml * b.u[p] + Mr * b.u[p + 1]) / (Ml + Mr)
+        b.u[left] = V - sep * Mr / (Ml + Mr)
+        b.u[right] = V + sep * Ml / (Ml + Mr)
     b.glued[p] = sep == 0.0
     if not b.glued[p]:
         b.h[p] = b.hf[p]
@@ -85,7 +95,7 @@ def _collide(b: _Bodies, p):
 def _next(b: _Bodies):
     """(time to the next binary collision, pair), or (inf, -1)."""
     best = (math.inf, -1)
-    for p in (0, 1):
+    for p in range(len(b.h)):
         w = b.closing(p)
         if w <= ZERO or b.glued[p]:
             continue
@@ -94,33 +104,36 @@ def _next(b: _Bodies):
     return best
 
 
-def run_sequential(c: Collision, s: Settings):
-    """(outcome, e12, e23, e12_s, events, phases, t_end, n_contacts, reason) of the series of
-    binary collisions; ``undetermined`` if ``s.max_events`` collisions do not end it."""
+def run_sequential(c: Chain, s: Settings) -> ModelRun:
+    """The series of binary collisions of a validated chain; ``undetermined`` if ``s.max_events``
+    collisions do not end it."""
     if c.c_e is not None:
         raise ValueError("c_e: model='sequential' has closed forms for the roughness (h_min) and glass (Pg) "
                          "criteria only")
-    b, t, events, phases, e12_s, full_sep, n = _Bodies(c), 0.0, [], [], math.nan, False, 0
+    b, t, events, phases, n, full_sep = _Bodies(c), 0.0, [], [], 0, False
+    names, n_pairs = pair_names(c.N), c.N - 1
+    e_s = [math.nan] * n_pairs
     while True:
         dt, p = _next(b)
         if p < 0 or n >= s.max_events or t + dt > s.t_max:
             break
-        b.h -= dt * np.array([b.closing(0), b.closing(1)]) * np.array([not b.glued[0], not b.glued[1]])
+        b.h -= dt * np.array([0.0 if b.glued[q] else b.closing(q) for q in range(n_pairs)])
         t += dt
-        events.append((t, PAIRS[p], "touch"))
+        events.append((t, names[p], "touch"))
         phases.append((t, "binary", "closed form"))
         _collide(b, p)
         n += 1
-        events.append((t, PAIRS[p], "contact"))
+        events.append((t, names[p], "contact"))
         if not b.glued[p]:
-            events.append((t, PAIRS[p], "separate"))
-            if p == 0 and math.isnan(e12_s):
-                e12_s = -b.closing(0)
-        full_sep |= b.out(0) and b.out(1)
+            events.append((t, names[p], "separate"))
+            if math.isnan(e_s[p]):
+                e_s[p] = -b.closing(p)
+        full_sep |= all(b.out(q) for q in range(n_pairs))
     if p >= 0:
-        return "undetermined", math.nan, math.nan, e12_s, events, phases, t, n, (
-            "max_events" if n >= s.max_events else "t_max")
+        return ModelRun("undetermined", (False,) * n_pairs, (math.nan,) * n_pairs, tuple(e_s), (math.nan,) * c.N,
+                        events, phases, t, n, n, "max_events" if n >= s.max_events else "t_max")
     # out of its film, or leaving it: separated (zero final speed included, as in the exact model)
-    sep = [not b.glued[q] and (b.h[q] > b.hf[q] or -b.closing(q) > 0.0) for q in (0, 1)]
-    e = [max(-b.closing(q), 0.0) if sep[q] else 0.0 for q in (0, 1)]
-    return label(True, sep[0], sep[1], full_sep), e[0], e[1], e12_s, events, phases, t, n, "certified"
+    sep = tuple(not b.glued[q] and (b.h[q] > b.hf[q] or -b.closing(q) > 0.0) for q in range(n_pairs))
+    e = tuple(max(-b.closing(q), 0.0) if sep[q] else 0.0 for q in range(n_pairs))
+    return ModelRun(label(True, sep, full_sep), sep, e, tuple(e_s), tuple(float(x) for x in b.u), events, phases,
+                    t, n, n, "certified")

@@ -3,21 +3,23 @@ compare with the exact hard-sphere model.  An approximation, not the paper's mod
 
 Each pair feels, as in LIGGGHTS-PFM's lubricated contact (Nijssen et al. 2022), the truncated
 lubrication force of (2.2) inside its film, floored at the roughness gap (the force of h_min once
-the spheres overlap it), plus a linear spring-dashpot contact below h_min; the two pair forces are
-superposed on sphere 2 as in (4.1).  Dimensionless (§4), with St the pair's inertia:
+the spheres overlap it), plus a linear spring-dashpot contact below h_min; the pair forces are
+superposed on the spheres as in (2.1).  Dimensionless (§4, the first pair's scales), for pair p
+between spheres of inverse masses w_p, w_p+1 (:mod:`stokescradle.system.geometry`):
 
-    St dv12/dt = -F12 + F23 / 2,   St dv23/dt = -F23 + F12 / 2,   dh/dt = -v,
-    F = f(max(h, h_min)) v  (h < hf)  +  k d + c v  (d = h_min - h > 0).
+    St dv_p/dt = w_p F_p-1 - (w_p + w_p+1) F_p + w_p+1 F_p+1,   dh/dt = -v,
+    F = alpha f(max(h, h_min)) v  (h < hf)  +  k d + c_p v  (d = h_min - h > 0),
 
-The dashpot is set from e_dry the way DEM codes set it: for the dry pair alone, St d'' = -k d - c d'
-rebounds at exp(-pi zeta / sqrt(1 - zeta^2)) = e_dry with zeta = c / (2 sqrt(k St)), so
-zeta = -ln e_dry / sqrt(pi^2 + ln^2 e_dry); its contact time is t_c = pi sqrt(St / k) /
+which for three equal spheres is (4.1) with the soft forces.  The dashpot is set from e_dry the way
+DEM codes set it: for the dry pair alone, St_p d'' = -k d - c_p d' (St_p = St / (w_p + w_p+1), its
+reduced mass) rebounds at exp(-pi zeta / sqrt(1 - zeta^2)) = e_dry with zeta = c_p / (2 sqrt(k St_p)),
+so zeta = -ln e_dry / sqrt(pi^2 + ln^2 e_dry); its contact time is t_c = pi sqrt(St_p / k) /
 sqrt(1 - zeta^2).  The equations are stepped by velocity Verlet (the velocity-dependent forces at
-the half-step velocity, as LIGGGHTS does) with the fixed step t_c / N; free flight (both pairs
-out of their films, no force, where the step is exact whatever its size) is crossed in one step,
-so a long air gap costs nothing.  The wet restitution then
-emerges from the dynamics; as k grows the model tends to the hard-sphere one (Eq. 5.11 for an
-isolated pair, at first order in 1 / sqrt(k), tests/test_models.py).
+the half-step velocity, as LIGGGHTS does) with the fixed step min_p t_c / N; free flight (every
+pair out of its film, no force, where the step is exact whatever its size) is crossed in one step,
+so a long air gap costs nothing.  The wet restitution then emerges from the dynamics; as k grows
+the model tends to the hard-sphere one (Eq. 5.11 for an isolated pair, at first order in
+1 / sqrt(k), tests/test_models.py).
 
 Parameters (:class:`SoftContact`), as a DEM user sets them:
   ``stiffness`` k, in units of 6 pi mu a^2 v1_0 / h12_0^2 (default 1e6: at St = 10 and impact
@@ -26,9 +28,10 @@ Parameters (:class:`SoftContact`), as a DEM user sets them:
   which the run ends ``undetermined`` (reason ``max_steps``).
 The end of a run is decided, without a clock, when every pair is out of its film and not closing
 (FS), or every pair in its film is at rest (|v| < 1e-9) and the others are leaving, or one pair in
-its film is opening while the other has left: then the isolated climb (5.3) decides whether it
-gets out (w_f = w + Phi(h) / St) and momentum gives the other's final speed.  Roughness (h_min)
-only: a DEM code has no glass or elastohydrodynamic criterion, and ``Pg``, ``c_e`` are refused.
+its film is opening while every other has left and its neighbours stay apart after its climb:
+then the isolated climb (5.3) decides whether it gets out (w_f = w + Phi(h) / S_p) and momentum
+gives the neighbours' final speeds.  Roughness (h_min) only: a DEM code has no glass or
+elastohydrodynamic criterion, and ``Pg``, ``c_e`` are refused.
 """
 from __future__ import annotations
 
@@ -38,12 +41,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from .jit import jit
-from .kinematics import f, phi
-from .outcome import PAIRS, label
+from .params import Chain
+from .result import ModelRun, label, pair_names, sphere_velocities
+from .system import geometry
+from .system.forces import f_jit as f
+from .system.forces import phi_jit as phi
 from .validate import check, count, positive
 
-#: the state columns of the compiled loop's event log: t, pair (0, 1), kind (0 touch, 1 contact,
-#: 2 separate)
+#: the event kinds of the compiled loop's log: 0 touch, 1 contact, 2 separate
 EVENT_KINDS = ("touch", "contact", "separate")
 #: outcomes of the compiled loop: 0 certified, 1 max_steps
 STATUS = ("certified", "max_steps")
@@ -73,109 +78,151 @@ class SoftContact:
 
 
 @jit
-def _force(h, v, hf, h_min, k, c):
+def _force(h, v, hf, h_min, alpha, k, c):
     """Repulsive pair force (positive pushes the pair apart), v the closing speed."""
     F = 0.0
     if h < hf:
-        F += f(max(h, h_min), hf) * v
+        F += alpha * f(max(h, h_min), hf) * v
     if h < h_min:
         F += k * (h_min - h) + c * v
     return F
 
 
 @jit
-def _accel(h, v, hf, h_min, k, c, St):
-    F0 = _force(h[0], v[0], hf[0], h_min, k, c)
-    F1 = _force(h[1], v[1], hf[1], h_min, k, c)
-    return np.array([(-F0 + 0.5 * F1) / St, (-F1 + 0.5 * F0) / St])
+def _accel(h, v, P, w, k, St, a):
+    """St dv/dt / St of every pair into ``a`` (module docstring); P rows hf, h_min, alpha, c."""
+    n = h.size
+    F = np.empty(n)
+    for p in range(n):
+        F[p] = _force(h[p], v[p], P[0, p], P[1, p], P[2, p], k, P[3, p])
+    for p in range(n):
+        s = -(w[p] + w[p + 1]) * F[p]
+        if p > 0:
+            s += w[p] * F[p - 1]
+        if p + 1 < n:
+            s += w[p + 1] * F[p + 1]
+        a[p] = s / St
 
 
 @jit
-def _settled(h, v, hf, h_min, St):
+def _climb(h, v, P, w, St, p):
+    """(done, final speeds) if pair p, opening in its film with every other pair out and not
+    closing, climbs out (5.3) and leaves its neighbours apart; else (False, v)."""
+    n = h.size
+    for o in range(n):
+        if o != p and not (h[o] >= P[0, o] and v[o] <= 0.0):
+            return False, v
+    cd = w[p] + w[p + 1]
+    S = St / (cd * P[2, p])
+    wv = -v[p]
+    wf = max(wv + phi(h[p], P[0, p]) / S, 0.0)
+    fin = v.copy()
+    fin[p] = -wf
+    if p > 0:
+        fin[p - 1] = v[p - 1] + w[p] / cd * (wv - wf)
+    if p + 1 < n:
+        fin[p + 1] = v[p + 1] + w[p + 1] / cd * (wv - wf)
+    for o in range(n):
+        if o != p and fin[o] > 0.0:
+            return False, v
+    return True, fin
+
+
+@jit
+def _settled(h, v, P, w, St):
     """(done, final closing speeds) when the end is certain, else (False, v)."""
-    out = (h >= hf) & (v <= 0.0)
-    if h[0] < h_min or h[1] < h_min:
-        return False, v
-    if out[0] and out[1]:
+    n = h.size
+    out = (h >= P[0]) & (v <= 0.0)
+    for p in range(n):
+        if h[p] < P[1, p]:
+            return False, v
+    if np.all(out):
         return True, v
-    rest = (h < hf) & (np.abs(v) < REST)
-    if (out[0] or rest[0]) and (out[1] or rest[1]):
+    rest = (h < P[0]) & (np.abs(v) < REST)
+    if np.all(out | rest):
         return True, np.where(rest, 0.0, v)
-    for p in range(2):
-        o = 1 - p
-        if h[p] < hf[p] and v[p] < 0.0 and out[o]:   # opening in its film, the other gone
-            w = -v[p]
-            wf = max(w + phi(h[p], hf[p]) / St, 0.0)
-            fin = v.copy()
-            fin[p] = -wf
-            fin[o] = v[o] + 0.5 * (w - wf)
-            return True, fin
+    for p in range(n):
+        if h[p] < P[0, p] and v[p] < 0.0:
+            return _climb(h, v, P, w, St, p)
     return False, v
 
 
 @jit
-def run_soft(St, e_dry, h_min, hf23, h23_0, k, c, dt, max_steps, events):
-    """Velocity Verlet from the first touch to a certain end.  Returns (status, v12, v23, h12,
-    h23, t, n_events, n_contacts, e12_s, full_sep, steps); ``events`` (rows t, pair, kind) is
-    filled in order (at most its length)."""
-    h = np.array([1.0, h23_0])
-    v = np.array([1.0, 0.0])
-    hf = np.array([1.0, hf23])
-    a = _accel(h, v, hf, h_min, k, c, St)
-    n_ev, n_con, e12_s, full, contacted, t = 0, 0, np.nan, False, False, 0.0
+def _log(events, n_ev, t, p, kind):
     if n_ev < events.shape[0]:
-        events[n_ev] = (0.0, 0.0, 0.0)
-        n_ev += 1
+        events[n_ev, 0], events[n_ev, 1], events[n_ev, 2] = t, float(p), float(kind)
+    return n_ev + 1
+
+
+@jit
+def run_soft(St, h0, v0, P, w, k, dt, max_steps, events):
+    """Velocity Verlet from the start to a certain end.  ``P`` (4, n): rows hf, h_min, alpha,
+    dashpot c.  Returns (status, v, h, t, n_events, n_contacts, e_s, full_sep, steps); ``events``
+    (rows t, pair, kind) is filled in order (at most its length)."""
+    n = h0.size
+    h, v = h0.copy(), v0.copy()
+    a, vh = np.empty(n), np.empty(n)
+    e_s = np.full(n, np.nan)
+    _accel(h, v, P, w, k, St, a)
+    n_ev, n_con, full, contacted, t = 0, 0, False, False, 0.0
+    for p in range(n):
+        if h[p] <= P[0, p]:
+            n_ev = _log(events, n_ev, 0.0, p, 0)
     for step in range(max_steps):
-        done, fin = _settled(h, v, hf, h_min, St)
+        done, fin = _settled(h, v, P, w, St)
         if done:
-            return 0, fin[0], fin[1], h[0], h[1], t, n_ev, n_con, e12_s, full, step
-        if h[0] >= hf[0] and h[1] >= hf[1]:        # free flight: no force, cross it in one step
+            return 0, fin, h, t, n_ev, n_con, e_s, full, step
+        if np.all(h >= P[0]):                    # free flight: no force, cross it in one step
             tau = np.inf
-            for p in range(2):
+            for p in range(n):
                 if v[p] > 0.0:
-                    tau = min(tau, (h[p] - hf[p]) / v[p])
+                    tau = min(tau, (h[p] - P[0, p]) / v[p])
             if tau > dt:
                 h = h - (tau - dt) * v
                 t += tau - dt
-        vh = v + 0.5 * dt * a
+        vh[:] = v + 0.5 * dt * a
         h_new = h - dt * vh
-        a = _accel(h_new, vh, hf, h_min, k, c, St)
+        _accel(h_new, vh, P, w, k, St, a)
         v = vh + 0.5 * dt * a
         t += dt
-        for p in range(2):
-            kind = -1
-            if h[p] >= hf[p] > h_new[p]:
-                kind = 0
-            elif h[p] >= h_min > h_new[p]:
-                kind, n_con, contacted = 1, n_con + 1, True
-            elif h[p] < hf[p] <= h_new[p]:
-                kind = 2
-                if p == 0 and np.isnan(e12_s):
-                    e12_s = -v[0]
-            if kind >= 0 and n_ev < events.shape[0]:
-                events[n_ev] = (t, float(p), float(kind))
-                n_ev += 1
+        for p in range(n):
+            if h[p] >= P[0, p] > h_new[p]:
+                n_ev = _log(events, n_ev, t, p, 0)
+            elif h[p] >= P[1, p] > h_new[p]:
+                n_ev, n_con, contacted = _log(events, n_ev, t, p, 1), n_con + 1, True
+            elif h[p] < P[0, p] <= h_new[p]:
+                n_ev = _log(events, n_ev, t, p, 2)
+                if np.isnan(e_s[p]):
+                    e_s[p] = -v[p]
         h = h_new
-        if contacted and h[0] >= hf[0] and h[1] >= hf[1]:
+        if contacted and np.all(h >= P[0]):
             full = True
-    return 1, v[0], v[1], h[0], h[1], t, n_ev, n_con, e12_s, full, max_steps
+    return 1, v, h, t, n_ev, n_con, e_s, full, max_steps
 
 
-def simulate_soft(c, soft: SoftContact, max_events=10_000):
-    """(outcome, e12, e23, e12_s, events, phases, t_end, n_contacts, steps, reason) of the soft
-    model for a validated :class:`stokescradle.params.Collision`."""
+def simulate_soft(c: Chain, soft: SoftContact, max_events=10_000) -> ModelRun:
+    """The soft model's run of a validated :class:`stokescradle.params.Chain`."""
     if c.h_min is None or c.Pg is not None or c.c_e is not None:
         raise ValueError("h_min: model='soft' needs the roughness gap h_min and no other criterion "
                          "(a DEM contact starts at a fixed gap; Pg and c_e are not available)")
-    damp, t_c = soft.dashpot(c.St, c.e_dry)
-    dt = t_c / soft.steps_per_contact
+    g = geometry.pairs(c.radii, c.masses)
+    St_p = c.St / (g["w"][:-1] + g["w"][1:])
+    damp = [soft.dashpot(s, e) for s, e in zip(St_p, c.e_dry)]
+    dt = min(tc for _, tc in damp) / soft.steps_per_contact
+    P = np.array([c.films, c.h_min, g["alpha"], [d for d, _ in damp]], float)
+    u = np.array(c.velocities, float)
     log = np.zeros((max_events, 3))
-    status, v12, v23, h12, h23, t, n_ev, n_con, e12_s, full, steps = run_soft(
-        c.St, c.e_dry, c.h_min, c.hf23, c.h23_0, float(soft.stiffness), damp, dt, int(soft.max_steps), log)
-    events = tuple((float(r[0]), PAIRS[int(r[1])], EVENT_KINDS[int(r[2])]) for r in log[:n_ev])
+    status, v, h, t, n_ev, n_con, e_s, full, steps = run_soft(
+        float(c.St), np.array(c.gaps, float), u[:-1] - u[1:], P, g["w"], float(soft.stiffness), dt,
+        int(soft.max_steps), log)
+    names = pair_names(c.N)
+    events = tuple((float(r[0]), names[int(r[1])], EVENT_KINDS[int(r[2])]) for r in log[:n_ev])
+    phases = ((0.0, "soft", "velocity Verlet"),)
+    n = c.N - 1
     if status != 0:
-        return "undetermined", math.nan, math.nan, e12_s, events, ((0.0, "soft", "velocity Verlet"),), t, n_con, steps, STATUS[status]
-    sep = (h12 >= 1.0 or v12 < 0.0, h23 >= c.hf23 or v23 < 0.0)
-    e = (max(-v12, 0.0) if sep[0] else 0.0, max(-v23, 0.0) if sep[1] else 0.0)
-    return label(True, sep[0], sep[1], full), e[0], e[1], e12_s, events, ((0.0, "soft", "velocity Verlet"),), t, n_con, steps, STATUS[0]
+        return ModelRun("undetermined", (False,) * n, (math.nan,) * n, tuple(e_s), (math.nan,) * c.N, events,
+                        phases, t, n_con, steps, STATUS[status])
+    sep = tuple(bool(h[p] >= c.films[p] or v[p] < 0.0) for p in range(n))
+    e = tuple(max(-v[p], 0.0) if sep[p] else 0.0 for p in range(n))
+    vel = tuple(float(x) for x in sphere_velocities(v, c.masses, c.velocities))
+    return ModelRun(label(True, sep, full), sep, e, tuple(e_s), vel, events, phases, t, n_con, steps, STATUS[0])

@@ -1,21 +1,27 @@
 """Events located on a step's interpolant, as scipy's solve_ivp locates them, made exact at edges.
 
-An event is a compiled callable of the state, ``fun(evargs, k, y)``: event ``k`` at y; along a
-step it is evaluated on the interpolant y(t0 + s h) (:mod:`.dense`).  ``armed[k]`` is its
-crossing direction plus 2 (1: positive to negative, 3: negative to positive, 2: either, 0: off)
-plus 10 (i + 1) if the event is component i of the state less a constant: such an event cannot
-change sign within a step when its value at the start exceeds |h| (|Q_i1| + ... + |Q_i4|), the
-interpolant's largest possible excursion, and is then not sampled.
+An event is a compiled callable of the state, ``fun(evargs, k, y)``: event ``k`` at the state y (a
+1-D array); along a step it is evaluated on the interpolant y(t0 + s h) (:mod:`.dense`).
+``armed[k]`` is its crossing direction plus 2 (1: positive to negative, 3: negative to positive,
+2: either, 0: off) plus 10 (i + 1) if the event is component i of the state less a constant: such
+an event cannot change sign within a step when its value at the start exceeds |h| (|Q_i1| + ... +
+|Q_i4|), the interpolant's largest possible excursion, and is then not sampled.
 ``events_for(fun)`` compiles, for one such function:
 
 * ``start_signs``: the sign of each event just after a phase starts; an event that is zero there
   takes its sign from the direction of the flow (a pair that has just bounced off its contact
-  gap), and fires at once if that is its crossing direction;
+  gap), and fires at once if that is its crossing direction; where the flow cannot tell (a pair at
+  rest on its contact gap) it is put on the side from which it fires, so that it fires as soon as
+  the state moves that way;
 * ``first_crossing``: every enabled event sampled at ``N_SAMPLES`` points of an accepted step, the
   first crossing bracketed and refined by Brent's method to ``XTOL`` of the step; a return to zero
   within one sampling interval after a zero start (a bounce of any height) is found by a
   geometric search towards it;
 * ``update_signs``: the signs at the end of an accepted step with no crossing.
+
+:func:`scratch` allocates the rows these need (the sign carried along the step and where it was
+last nonzero, per event; a state on the interpolant and the two states beside the start, per
+component), so that locating an event allocates nothing.
 """
 import numpy as np
 
@@ -25,6 +31,12 @@ from .roots import EPS, brentq_for
 
 N_SAMPLES = 8
 XTOL = 1e-14
+LEFT, S_LEFT, Y, AHEAD, BEHIND = range(5)     # the rows of the scratch array
+
+
+@jit
+def scratch(n_events, m):
+    return np.empty((5, max(n_events, m)))
 
 
 @jit
@@ -38,13 +50,28 @@ def _direction(code):
 
 
 @jit
+def noise(y, code, atol, rtol):
+    """The resolution of an affine event's value, the integrator's error scale of its component
+    (atol + rtol |y_i|, at least 4 ulp): a value within it has no sign, so that a state resting on
+    an event (a pair at rest on its contact gap, moving less than the tolerance) does not cross it
+    by the error of the solution; a real crossing goes on past it and is then located exactly.  0
+    for other events."""
+    i = code // 10 - 1
+    return max(atol + rtol * abs(y[i]), 4.0 * EPS * abs(y[i])) if i >= 0 else 0.0
+
+
+@jit
+def sign_of(value, noise):
+    return 0.0 if abs(value) <= noise else _sign(value)
+
+
+@jit
 def _excursion(h, Q, code):
     """The largest change of an affine event's component along the step (inf if not affine)."""
     i = code // 10 - 1
     if i < 0:
         return np.inf
-    q = Q[0] if i == 0 else Q[1]
-    return abs(h) * (abs(q[0]) + abs(q[1]) + abs(q[2]) + abs(q[3]))
+    return abs(h) * (abs(Q[i, 0]) + abs(Q[i, 1]) + abs(Q[i, 2]) + abs(Q[i, 3]))
 
 
 @jit
@@ -84,17 +111,21 @@ def events_for(fun):
 
     @jit
     def on_step(args, s):
-        evargs, k, y0, h, Q = args
-        return fun(evargs, k, evaluate(y0, h, Q, s))
+        evargs, k, y0, h, Q, y = args
+        evaluate(y0, h, Q, s, y)
+        return fun(evargs, k, y)
 
     locate = _locate_for(on_step)
 
     @jit
-    def start_signs(evargs, y, fy, armed, signs):
-        d = 1e-7 / (1.0 + max(abs(fy[0]), abs(fy[1])))
-        ahead = (y[0] + d * fy[0], y[1] + d * fy[1])
-        behind = (y[0] - d * fy[0], y[1] - d * fy[1])
-        scale = 1.0 + max(abs(y[0]), abs(y[1]))
+    def start_signs(evargs, y, fy, armed, signs, W):
+        big, scale = 0.0, 0.0
+        for i in range(y.size):
+            big, scale = max(big, abs(fy[i])), max(scale, abs(y[i]))
+        d = 1e-7 / (1.0 + big)
+        for i in range(y.size):
+            W[AHEAD, i], W[BEHIND, i] = y[i] + d * fy[i], y[i] - d * fy[i]
+        scale += 1.0
         fire = -1
         for k in range(signs.size):
             if armed[k] == 0:
@@ -102,16 +133,18 @@ def events_for(fun):
             v = fun(evargs, k, y)
             signs[k] = _sign(v)
             if abs(v) <= 1e-13 * scale:
-                signs[k] = _sign(fun(evargs, k, ahead) - fun(evargs, k, behind))
+                signs[k] = _sign(fun(evargs, k, W[AHEAD]) - fun(evargs, k, W[BEHIND]))
                 d_k = _direction(armed[k])
+                if signs[k] == 0.0:         # at rest on it: on the side from which it fires
+                    signs[k] = -float(d_k)
                 if fire < 0 and d_k != 0 and signs[k] == d_k:
                     fire = k
         return fire
 
     @jit
-    def first_crossing(evargs, y0, h, Q, armed, signs, left, s_left):
-        """``left``, ``s_left`` (4): scratch for the last nonzero sign of each event and where."""
+    def first_crossing(evargs, y0, h, Q, armed, signs, W, atol, rtol):
         hit, s_hit = -1, np.inf
+        left, s_left = W[LEFT], W[S_LEFT]
         quiet = True
         for k in range(signs.size):
             left[k], s_left[k] = signs[k], 0.0
@@ -121,17 +154,18 @@ def events_for(fun):
                 quiet = False
         if quiet:
             return hit, s_hit
+        y = W[Y]
         for j in range(1, N_SAMPLES + 1):
             if (j - 1) / N_SAMPLES >= s_hit:      # no earlier crossing can follow
                 break
             s = j / N_SAMPLES
-            y = evaluate(y0, h, Q, s)
+            evaluate(y0, h, Q, s, y)
             for k in range(signs.size):
                 if s_left[k] < 0.0:
                     continue
-                right = _sign(fun(evargs, k, y))
+                right = sign_of(fun(evargs, k, y), noise(y, armed[k], atol, rtol))
                 if crossed(left[k], right, _direction(armed[k])):
-                    s_root = locate((evargs, k, y0, h, Q), s_left[k], s, left[k])
+                    s_root = locate((evargs, k, y0, h, Q, W[AHEAD]), s_left[k], s, left[k])
                     if s_root < s_hit:
                         hit, s_hit = k, s_root
                     s_left[k] = -1.0               # this event has crossed: look no further
@@ -140,11 +174,11 @@ def events_for(fun):
         return hit, s_hit
 
     @jit
-    def update_signs(evargs, y, armed, signs):
+    def update_signs(evargs, y, armed, signs, atol, rtol):
         """Signs at the end y of an accepted step with no crossing (a zero keeps the old sign)."""
         for k in range(signs.size):
             if armed[k] != 0:
-                r = _sign(fun(evargs, k, y))
+                r = sign_of(fun(evargs, k, y), noise(y, armed[k], atol, rtol))
                 if r != 0.0:
                     signs[k] = r
 

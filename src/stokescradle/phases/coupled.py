@@ -1,20 +1,29 @@
-"""Both pairs in their films: the reduced system dh/dt = -v(h), integrated with located events.
+"""Two or more pairs in their films: the reduced system dh/dt = -v(h), integrated with located events.
 
-With the invariants K fixed by the phase start (:func:`stokescradle.kinematics.invariants`), the
-velocities are functions of the gaps, v = (K + A u(h)) / St, and only the two gaps are
-integrated (Dormand-Prince 5(4), :mod:`stokescradle.integrate`).  Events, located on each step's
-interpolant: a pair leaving its film (h_p = hf_p, opening), and a pair reaching its contact gap
-(h_p = h_crit(v_p(h)), closing).  The same system, with a glued pair's speed held at zero and the
-other's (4/3) St, integrates the 1-D phases when ``pairs="integrate"`` (for comparison): events are
-then also the other pair's entry into its film, and each step asks :func:`stokescradle.phases.pair`
-whether the moving pair's fate is sealed (a stall), at which point the exact phase takes over.
+With the invariants K fixed by the phase start (:mod:`stokescradle.system.coupling`), the speeds
+are functions of the gaps, v = (K + A u(h)) / St, and only the gaps are integrated (Dormand-Prince
+5(4), :mod:`stokescradle.integrate`; a glued pair's gap is a constant component).  Events,
+located on each step's interpolant, three per pair (event 3p + j): j = 0 its film edge (leaving,
+or entering from outside), j = 1 its contact gap (h_p = h_crit(v_p(h)), closing; outside its
+film only a roughness gap above the film), j = 2 for a glued pair its contact force turning
+tensile (:func:`stokescradle.system.coupling.contact_force`).  The same system integrates the 1-D
+phases when ``pairs="integrate"`` (for comparison): each step then asks
+:func:`stokescradle.phases.pair.sealed` whether the moving pair's fate is sealed (a stall), at
+which point the exact phase takes over.
 
-The end is certain (FINAL: FA) when the certificate below holds.  With u = (Phi12, Phi23) and
-u* = -A^-1 K, W = (u - u*)^T A (u - u*) = (4/3) St**2 E, and E = v12**2 + v12 v23 + v23**2 never
-increases (:mod:`stokescradle.lubrication`): the trajectory stays inside that ellipse, whose
-bounding box is u* -/+ (4/3) St sqrt(E).  If the box lies inside both films (u < 0) and beyond
-both contact gaps, with h_crit taken at the largest speed sqrt(4 E / 3) that E allows, no contact
-and no separation can ever happen and the spheres come to rest: FA.
+The end is certain (FINAL) when every run of consecutive pairs in their films (a *cluster*;
+pairs out of their films transmit no force, so clusters move independently) is certain to come
+to rest, and no pair out of its film can ever enter it.  For a cluster with band matrix A_c and
+invariants K_c, u* = -A_c^-1 K_c and W = (u - u*)^T A_c (u - u*) = St**2 v^T A_c^-1 v (twice its
+relative kinetic energy, times St**2) never increases, so u stays in that ellipse, whose bounding
+box is u*_p -/+ sqrt(W (A_c^-1)_pp).  If the box lies inside every film of the cluster (u < 0) and
+beyond every contact gap, with h_crit taken at the largest speed sqrt(W A_pp) / St that W allows,
+no contact and no exit can ever happen and the cluster comes to rest at u*.  A pair o out of its
+film, between clusters c1 and c2, then closes at the final speed c_o (the two clusters' centres of
+mass move uniformly) and its gap is h_o - c_o t - sum(beta_k dh_k) - sum(gamma_k dh_k) with
+beta_k, gamma_k the shares of c1's mass left of pair k and of c2's right of it: with c_o <= 0 and
+the largest gaps the boxes allow, it never enters if that bound stays beyond its entry gap.
+For three equal spheres this is the certificate of Davis's K1, K2 with E = v12**2 + v12 v23 + v23**2.
 """
 import math
 from collections import namedtuple
@@ -22,41 +31,57 @@ from collections import namedtuple
 import numpy as np
 
 from ..integrate import dense, dopri
-from ..integrate.events import N_SAMPLES, events_for
+from ..integrate.events import N_SAMPLES, events_for, scratch
 from ..jit import jit
-from ..kinematics import (CONTACT, FINAL, LIMIT, SEPARATE, ST_MAX_STEPS, ST_STEP_SIZE, ST_T_MAX,
-                          SEALED, TOUCH, End, Kin, contact_gap, film, h_crit, invariants, phi, velocities)
+from ..layout import ALPHA, HF, H_MIN, C_E, INV_PG
+from ..state import (CONTACT, FINAL, GLUE, H, INS, LIMIT, RELEASE, SEALED, SEPARATE, ST_MAX_STEPS,
+                     ST_STEP_SIZE, ST_T_MAX, TOUCH, V, End, State, copy_into, n_inside)
+from ..system.contact import contact_gap, entry_gap, h_crit
+from ..system.coupling import CD, CL, CR, GA, GB, NXT, PRV, contact_force, film_u, velocities
 from .pair import sealed
 from .record import put_state
 
-#: parameters of the reduced system during one phase; ``vdep``: a criterion depends on the speed
-#: (glass transition, elastohydrodynamic), else the contact gap is h_min, where Phi is (u0, u1)
-Reduced = namedtuple("Reduced", "P K0 K1 glued in0 in1 vdep u0 u1")
+#: the reduced system of one phase: scene, coupling, invariants, the state's flags, the gaps and
+#: speeds at its start (``x0``, the base of the speeds, :func:`stokescradle.system.coupling.velocities`); ``vdep``: a
+#: criterion depends on the speed (glass transition, elastohydrodynamic), else the contact gaps are
+#: h_min, where u is the row U_HMIN of ``vec``, whose rows U, VEL are scratch for the speeds
+Reduced = namedtuple("Reduced", "S C K f x0 vdep vec")
+#: the integrator's arrays, allocated once per run (n pairs): stages, interpolant, the rows of
+#: ``vec`` (below), event scratch, signs and codes, clusters
+Work = namedtuple("Work", "K Q vec ev signs armed clus")
+Y, Y_NEW, TMP, F1, U, VEL, U_HMIN, USTAR, DINV, DIAG, SUB, C_OUT, ENERGY = range(13)
 TINY = 1e-300
+#: rejected tries of one step after which the step size has failed (a step that cannot be taken)
+MAX_REJECTED = 60
 
 
 @jit
-def rhs(R, h):
-    v0, v1 = velocities(R.P, R.K0, R.K1, R.glued, h[0], h[1])
-    return (-v0, -v1)
+def new_work(n):
+    return Work(np.empty((7, n)), np.empty((n, 4)), np.zeros((13, n)), scratch(3 * n, n), np.empty(3 * n),
+                np.zeros(3 * n, np.int64), np.empty(n, np.int64))
 
 
 @jit
-def velocities_at(R, h0, h1):
-    return velocities(R.P, R.K0, R.K1, R.glued, h0, h1)
+def rhs(R, y, out):
+    v = R.vec[VEL]
+    velocities(R.S, R.C, R.f, R.x0[H], R.x0[V], y, R.vec[U], v)
+    for p in range(v.size):
+        out[p] = -v[p]
 
 
 @jit
-def event_value(R, k, h):
-    """Event k at gaps h: 2p = pair p's film edge, 2p + 1 its contact gap (positive before)."""
-    p = k // 2
-    hp = h[0] if p == 0 else h[1]
-    if k % 2 == 0:
-        return hp - film(R.P, p)
-    if not R.vdep:
-        return hp - R.P.h_min
-    v0, v1 = velocities(R.P, R.K0, R.K1, R.glued, h[0], h[1])
-    return hp - contact_gap(R.P, (R.in0 if p == 0 else R.in1) != 0, v0 if p == 0 else v1)
+def event_value(R, k, y):
+    """Event k = 3p + j at gaps y (module docstring; positive before it)."""
+    p, j = k // 3, k % 3
+    if j == 0:
+        return y[p] - R.S.P[HF, p]
+    if j == 1 and not (R.vdep and R.f[INS, p] != 0):
+        return y[p] - R.S.P[H_MIN, p]
+    v = R.vec[VEL]
+    velocities(R.S, R.C, R.f, R.x0[H], R.x0[V], y, R.vec[U], v)
+    if j == 1:
+        return y[p] - contact_gap(R.S, p, True, v[p])
+    return contact_force(R.S, R.C, p, y, v)
 
 
 step, initial_step = dopri.dopri_for(rhs)
@@ -64,129 +89,298 @@ start_signs, first_crossing, update_signs = events_for(event_value)
 
 
 @jit
-def armed(R):
-    """Codes of the events (:mod:`stokescradle.integrate.events`: direction + 2, plus 10 times
-    the gap's index + 1 when the event is that gap less a constant): a pair inside its film may
-    leave it (opening) or reach its contact gap (closing); a pair outside may enter it, or, if its
-    roughness gap lies outside the film, make contact in the air; a glued pair has none."""
-    e = [0, 0, 0, 0]
-    for p in range(2):
-        if R.glued != p:
-            affine = 10 * (p + 1)
-            contact = 1 + (0 if R.vdep else affine)
-            if (R.in0 if p == 0 else R.in1) != 0:
-                e[2 * p], e[2 * p + 1] = 3 + affine, contact
-            else:
-                e[2 * p], e[2 * p + 1] = 1 + affine, (1 + affine if R.P.h_min > film(R.P, p) else 0)
-    return (e[0], e[1], e[2], e[3])
+def arm(R, armed):
+    """Codes of the events (:mod:`stokescradle.integrate.events`: direction + 2, plus 10 times the
+    gap's index + 1 when the event is that gap less a constant): a pair inside its film may leave
+    it (opening) or reach its contact gap (closing); a pair outside may enter it, or, if its
+    roughness gap lies outside the film, make contact in the air; a glued pair pushed by a
+    neighbour may come free."""
+    for p in range(R.f.shape[1]):
+        affine = 10 * (p + 1)
+        if R.f[GLUE, p] != 0:
+            armed[3 * p], armed[3 * p + 1] = 0, 0
+            armed[3 * p + 2] = 1 if R.C.ci[GA, p] >= 0 or R.C.ci[GB, p] >= 0 else 0
+            continue
+        armed[3 * p + 2] = 0
+        if R.f[INS, p] != 0:
+            armed[3 * p], armed[3 * p + 1] = 3 + affine, 1 + (0 if R.vdep else affine)
+        else:
+            armed[3 * p] = 1 + affine
+            armed[3 * p + 1] = 1 + affine if R.S.P[H_MIN, p] > R.S.P[HF, p] else 0
 
 
 @jit
-def at_rest(R, h0, h1, v0, v1):
-    """The FA certificate of the module docstring."""
-    E = v0 * v0 + v0 * v1 + v1 * v1
-    if E == 0.0:
-        return True
-    P = R.P
-    s0 = -(4.0 / 3.0) * (R.K0 + 0.5 * R.K1)
-    s1 = -(4.0 / 3.0) * (R.K1 + 0.5 * R.K0)
-    r = 4.0 / 3.0 * P.St * math.sqrt(E)
-    if not (s0 + r < 0.0 and s1 + r < 0.0):
-        return False
-    if not R.vdep:
-        return s0 - r > R.u0 and s1 - r > R.u1
-    hc = max(h_crit(P, math.sqrt(4.0 * E / 3.0)), TINY)
-    return s0 - r > phi(hc, 1.0) and s1 - r > phi(hc, P.hf23)
+def reduced(S, C, K, kin, W):
+    """The reduced system of the phase that starts at ``kin`` (invariants ``K`` already taken)."""
+    vdep = False
+    for p in range(kin.x.shape[1]):
+        vdep = vdep or S.P[INV_PG, p] > 0.0 or S.P[C_E, p] > 0.0
+        W.vec[U_HMIN, p] = film_u(S, p, max(S.P[H_MIN, p], TINY))
+    return Reduced(S, C, K, kin.f, kin.x, vdep, W.vec)
 
 
 @jit
-def reduced(P, kin):
-    """The reduced system of the phase that starts at ``kin``."""
-    K0, K1 = invariants(P, kin)
-    hm = max(P.h_min, TINY)
-    return Reduced(P, K0, K1, kin.glued, kin.in0, kin.in1, P.inv_Pg > 0.0 or P.c_e > 0.0,
-                   phi(hm, 1.0), phi(hm, P.hf23))
-
-
-@jit
-def event_end(R, kin, k, t, y):
-    """The End of event k at (t, y); a film edge or roughness gap is put exactly at its value."""
-    p = k // 2
-    v0, v1 = velocities(R.P, R.K0, R.K1, R.glued, y[0], y[1])
-    inside = (kin.in0 if p == 0 else kin.in1) != 0
-    if k % 2 == 0:
-        at, kind = film(R.P, p), (SEPARATE if inside else TOUCH)
+def event_end(R, kin, k, t, y, out):
+    """The End of event k at (t, y) (written into ``out``); a film edge or roughness gap is put
+    exactly at its value."""
+    p, j = k // 3, k % 3
+    end = copy_into(kin, out)
+    n = kin.x.shape[1]
+    for q in range(n):
+        end.x[H, q] = y[q]
+    velocities(R.S, R.C, R.f, R.x0[H], R.x0[V], end.x[H], R.vec[U], end.x[V])
+    inside = kin.f[INS, p] != 0
+    if j == 0:
+        end.x[H, p], kind = R.S.P[HF, p], (SEPARATE if inside else TOUCH)
+    elif j == 1:
+        kind = CONTACT
+        if not (inside and R.vdep):
+            end.x[H, p] = R.S.P[H_MIN, p]
     else:
-        at, kind = (R.P.h_min if not (inside and R.vdep) else -1.0), CONTACT
-    h0, h1 = y
-    if at >= 0.0:
-        h0, h1 = (at, h1) if p == 0 else (h0, at)
-    return End(Kin(t, h0, h1, v0, v1, kin.in0, kin.in1, kin.glued), kind, p, 0.0)
+        kind = RELEASE
+    return End(State(t, end.x, end.f), kind, p, 0.0)
 
 
 @jit
-def integrated_phase(P, N, kin, lim, tr, n_tr, steps, nfev):
-    """Integrate the phase that starts at ``kin`` to its first event, a certain end, a sealed
-    stall of a 1-D phase (SEALED: the machine finishes it with the exact phase), or a limit.
+def _in_film(R, p):
+    return p >= 0 and R.f[GLUE, p] == 0 and R.f[INS, p] != 0
 
-    ``N`` holds the tolerances and limits (:class:`stokescradle.machine.Numerics`).  Returns
+
+@jit
+def clusters(R, W):
+    """The clusters of the phase (module docstring): ``W.clus[p]`` the first pair of p's cluster
+    (-1 if p is out of its film or glued); per pair the LDL^T factors of its cluster's band matrix
+    (rows DIAG, SUB), u* (USTAR) and (A_c^-1)_pp (DINV); for a pair out of its film, its final
+    speed (C_OUT)."""
+    cf, ci, x = R.C.cf, R.C.ci, W.vec
+    n = R.f.shape[1]
+    for p in range(n):
+        W.clus[p] = -1
+    for p in range(n):
+        if not _in_film(R, p) or _in_film(R, ci[PRV, p]):
+            continue
+        q, prev = p, -1                          # forward sweep: pivots, multipliers, L^-1 (-K)
+        while _in_film(R, q):
+            W.clus[q] = p
+            if prev < 0:
+                x[DIAG, q], x[SUB, q], x[USTAR, q] = cf[CD, q], 0.0, -R.K[q]
+            else:
+                x[SUB, q] = cf[CR, prev] / x[DIAG, prev]
+                x[DIAG, q] = cf[CD, q] - x[SUB, q] * cf[CR, prev]
+                x[USTAR, q] = -R.K[q] - x[SUB, q] * x[USTAR, prev]
+            prev, q = q, ci[NXT, q]
+        e, nextp, q = 0.0, -1, prev              # backward sweep: u*, and the pivots from below
+        while q >= 0 and W.clus[q] == p:
+            z = x[USTAR, q] / x[DIAG, q]
+            if nextp >= 0:
+                z -= cf[CR, q] * x[USTAR, nextp] / x[DIAG, q]
+                e = cf[CD, q] - cf[CR, q] * cf[CR, q] / e
+            else:
+                e = cf[CD, q]
+            x[DINV, q] = 1.0 / (x[DIAG, q] + e - cf[CD, q])
+            x[USTAR, q] = z
+            nextp, q = q, ci[PRV, q]
+    for o in range(n):
+        if R.f[GLUE, o] == 0 and R.f[INS, o] == 0:
+            s = R.K[o]
+            if _in_film(R, ci[PRV, o]):
+                s += cf[CL, o] * x[USTAR, ci[PRV, o]]
+            if _in_film(R, ci[NXT, o]):
+                s += cf[CR, o] * x[USTAR, ci[NXT, o]]
+            x[C_OUT, o] = s / R.S.St
+
+
+@jit
+def _boxed(R, p, E, x, ztol):
+    """Whether pair p's box (module docstring) lies inside its film and beyond its contact gap,
+    for its cluster's E = v^T A_c^-1 v: -1 if not, else 0, or, where its rest point u* is its
+    film edge to within ``ztol`` (the box then reaching past it), |u*| / St: the pair rests at its
+    edge, counted inside, a decisive zero of the rule of :mod:`stokescradle.machine`."""
+    if E == 0.0:                                 # at rest: a fixed point, nothing ever happens
+        return 0.0
+    r = R.S.St * math.sqrt(E * x[DINV, p])
+    zero = 0.0
+    if not x[USTAR, p] + r < 0.0:
+        if not abs(x[USTAR, p]) <= ztol:
+            return -1.0
+        zero = max(abs(x[USTAR, p]) / R.S.St, TINY)
+    if not R.vdep:
+        return zero if x[USTAR, p] - r > x[U_HMIN, p] else -1.0
+    hc = max(h_crit(R.S, p, math.sqrt(E * R.C.cf[CD, p])), TINY)
+    return zero if x[USTAR, p] - r > film_u(R.S, p, hc) else -1.0
+
+
+@jit
+def _mass(w):
+    return np.inf if w == 0.0 else 1.0 / w
+
+
+@jit
+def _reach(R, c, y, W, left):
+    """The most a cluster's internal motion can move its end sphere towards a neighbour pair
+    (``left``: the cluster lies left of it): the sum of mass shares times the largest opening
+    each of its gaps can still make (the chord bound of concave Phi on the box)."""
+    if c < 0:
+        return 0.0
+    S, ci, x = R.S, R.C.ci, W.vec
+    q = c
+    while ci[NXT, q] >= 0 and W.clus[ci[NXT, q]] == c:
+        q = ci[NXT, q]
+    lo_s, hi_s = c, q + 1                        # the cluster's spheres, glued ones at its ends too
+    while lo_s > 0 and R.f[GLUE, lo_s - 1] != 0:
+        lo_s -= 1
+    while hi_s < R.f.shape[1] and R.f[GLUE, hi_s] != 0:
+        hi_s += 1
+    total = 0.0
+    for i in range(lo_s, hi_s + 1):
+        total += _mass(S.w[i])
+    acc, part = 0.0, 0.0
+    for p in range(lo_s, hi_s):
+        part += _mass(S.w[p])
+        if R.f[GLUE, p] != 0:
+            continue
+        share = part / total if left else (1.0 if total == np.inf else (total - part) / total)
+        phi_now = film_u(S, p, y[p]) / S.P[ALPHA, p]
+        phi_hi = min((x[USTAR, p] + S.St * math.sqrt(x[ENERGY, c] * x[DINV, p])) / S.P[ALPHA, p], 0.0)
+        room = S.P[HF, p] - y[p]
+        if phi_now < 0.0:
+            room = max(0.0, room * (1.0 - phi_hi / phi_now))
+        acc += share * room
+    return acc
+
+
+@jit
+def at_rest(R, y, v, res, W):
+    """The certificate of the module docstring at gaps y, speeds v (a final speed of at most
+    ``res`` is zero): -1 if it does not hold, else the largest speed it took as zero (0: none)."""
+    ci, x = R.C.ci, W.vec
+    n = R.f.shape[1]
+    zero = 0.0
+    for p in range(n):                           # E of each cluster, by its LDL^T factors
+        if W.clus[p] == p:
+            z, E, q, fastest = 0.0, 0.0, p, 0.0
+            while q >= 0 and W.clus[q] == p:
+                z = v[q] - (x[SUB, q] * z if q != p else 0.0)
+                E += z * z / x[DIAG, q]
+                fastest = max(fastest, abs(v[q]))
+                q = ci[NXT, q]
+            # every speed a zero of the rule: at rest, where the film forces (v f) vanish
+            x[ENERGY, p] = 0.0 if fastest <= res else E
+            if fastest <= res:
+                zero = max(zero, fastest)
+    for p in range(n):
+        if W.clus[p] >= 0:
+            z = _boxed(R, p, x[ENERGY, W.clus[p]], x, R.S.St * res)
+            if z < 0.0:
+                return -1.0
+            zero = max(zero, z)
+    for o in range(n):
+        if R.f[GLUE, o] != 0 or R.f[INS, o] != 0:
+            continue
+        if x[C_OUT, o] > res:
+            return -1.0
+        cl = W.clus[ci[PRV, o]] if _in_film(R, ci[PRV, o]) else -1
+        cr = W.clus[ci[NXT, o]] if _in_film(R, ci[NXT, o]) else -1
+        if y[o] - _reach(R, cl, y, W, True) - _reach(R, cr, y, W, False) < entry_gap(R.S, o):
+            return -1.0
+    return zero
+
+
+@jit
+def final_speeds(kin, now, res, x):
+    """The limit state of a certified phase: clusters and glued pairs at rest, the others at their
+    final speeds (at most ``res``: zero).  Returns the largest speed so taken as zero."""
+    zero = 0.0
+    for p in range(now.x.shape[1]):
+        w = 0.0 if kin.f[INS, p] != 0 or kin.f[GLUE, p] != 0 else x[C_OUT, p]
+        if abs(w) <= res:
+            zero, w = max(zero, abs(w)), 0.0
+        now.x[V, p] = w
+    return zero
+
+
+@jit
+def integrated_phase(S, C, K, N, kin, lim, out, tr, n_tr, steps, nfev, W):
+    """Integrate the phase that starts at ``kin`` (invariants ``K``) to its first event, a certain
+    end, a sealed stall of a 1-D phase (SEALED: the machine finishes it with the exact phase), or
+    a limit; the end state is written into ``out``.  ``N`` holds the tolerances and limits
+    (:class:`stokescradle.machine.Numerics`), ``W`` the arrays (:func:`new_work`).  Returns
     (End, n_tr, steps, nfev)."""
-    R = reduced(P, kin)
-    en = armed(R)
-    coupled = kin.glued < 0 and kin.in0 != 0 and kin.in1 != 0
-    y, t = (kin.h0, kin.h1), kin.t
-    fy = rhs(R, y)
+    R = reduced(S, C, K, kin, W)
+    arm(R, W.armed)
+    coupled = n_inside(kin) >= 2
+    if coupled and lim.certify:
+        clusters(R, W)
+    now = copy_into(kin, out)
+    y, y_new, tmp, t = W.vec[Y], W.vec[Y_NEW], W.vec[TMP], kin.t
+    for p in range(y.size):
+        y[p] = kin.x[H, p]
+    rhs(R, y, W.K[0])
     nfev += 1
-    signs, left, s_left = np.empty(4), np.empty(4), np.empty(4)
-    fire = start_signs(R, y, fy, en, signs)
+    fire = start_signs(R, y, W.K[0], W.armed, W.signs, W.ev)
     if fire >= 0:
-        return event_end(R, kin, fire, t, y), n_tr, steps, nfev
+        return event_end(R, kin, fire, t, y, out), n_tr, steps, nfev
     h = N.first_step
     if not h > 0.0:
-        h = initial_step(R, y, fy, lim.t_stop - t, N.max_step, N.rtol, N.atol)
+        h = initial_step(R, y, W.K[0], lim.t_stop - t, N.max_step, N.rtol, N.atol, tmp, W.vec[F1])
         nfev += 1
     rejected = 0.0
     if lim.record:
-        n_tr = put_state(tr, n_tr, t, y[0], y[1], kin.v0, kin.v1)
+        n_tr = put_state(tr, n_tr, t, y, kin.x[V])
+    edge = at_rest(R, y, kin.x[V], lim.res, W) if lim.certify and coupled else -1.0
+    if edge >= 0.0:                              # at rest already (the limit of a chain, say)
+        return End(now, FINAL, -1, max(edge, final_speeds(kin, now, lim.res, W.vec))), n_tr, steps, nfev
     while True:
         if steps >= N.max_steps:
-            return End(kin, LIMIT, ST_MAX_STEPS, 0.0), n_tr, steps, nfev
+            return End(copy_into(kin, out), LIMIT, ST_MAX_STEPS, 0.0), n_tr, steps, nfev
         h = min(h, N.max_step, lim.t_stop - t)
-        if h < 10.0 * abs(np.nextafter(t, np.inf) - t):
-            return End(kin, LIMIT, ST_STEP_SIZE, 0.0), n_tr, steps, nfev
-        y_new, f_new, K = step(R, y, fy, h)
+        if not 10.0 * abs(np.nextafter(t, np.inf) - t) <= h < np.inf or rejected > MAX_REJECTED:
+            return End(copy_into(kin, out), LIMIT, ST_STEP_SIZE, 0.0), n_tr, steps, nfev
+        step(R, y, h, W.K, y_new, tmp)
         nfev += 6
-        if not (dopri.finite(y_new) and dopri.finite(f_new)):      # a gap through zero
+        if not (dopri.finite(y_new) and dopri.finite(W.K[6])):      # a gap through zero
             h, rejected = 0.25 * h, rejected + 1.0
             continue
-        err = dopri.error_norm(K, h, y, y_new, N.rtol, N.atol)
+        err = dopri.error_norm(W.K, h, y, y_new, N.rtol, N.atol)
         if not err < 1.0:
             h, rejected = h * dopri.shrink(err), rejected + 1.0
             continue
         steps += 1
-        Q = dense.coefficients(K)
-        k, s = first_crossing(R, y, h, Q, en, signs, left, s_left)
+        dense.coefficients(W.K, W.Q)
+        k, s = first_crossing(R, y, h, W.Q, W.armed, W.signs, W.ev, N.atol, N.rtol)
         if lim.record:
-            for j in range(1, N_SAMPLES):
-                sj = j / N_SAMPLES
-                if k >= 0 and sj >= s:
-                    break
-                yj = dense.evaluate(y, h, Q, sj)
-                vj = velocities(P, R.K0, R.K1, kin.glued, yj[0], yj[1])
-                n_tr = put_state(tr, n_tr, t + sj * h, yj[0], yj[1], vj[0], vj[1])
+            n_tr = _samples(R, y, h, W.Q, k, s, t, now, tr, n_tr)
         if k >= 0:
-            return event_end(R, kin, k, t + s * h, dense.evaluate(y, h, Q, s)), n_tr, steps, nfev
-        update_signs(R, y_new, en, signs)
-        t, y, fy = t + h, y_new, f_new
+            dense.evaluate(y, h, W.Q, s, tmp)
+            return event_end(R, kin, k, t + s * h, tmp, out), n_tr, steps, nfev
+        update_signs(R, y_new, W.armed, W.signs, N.atol, N.rtol)
+        t = t + h
+        for p in range(y.size):
+            y[p], W.K[0, p] = y_new[p], W.K[6, p]
         h *= dopri.grow(err, rejected)
         rejected = 0.0
-        v0, v1 = -fy[0], -fy[1]                  # the derivative at the step's end is -v
-        now = Kin(t, y[0], y[1], v0, v1, kin.in0, kin.in1, kin.glued)
+        for p in range(y.size):                  # the derivative at the step's end is -v
+            now.x[H, p], now.x[V, p] = y[p], -W.K[0, p]
+        now = State(t, now.x, now.f)
         if lim.record:
-            n_tr = put_state(tr, n_tr, t, y[0], y[1], v0, v1)
-        if lim.certify and coupled and at_rest(R, y[0], y[1], v0, v1):
-            return End(Kin(t, y[0], y[1], 0.0, 0.0, kin.in0, kin.in1, kin.glued), FINAL, -1, 0.0), n_tr, steps, nfev
-        if lim.certify and not coupled and sealed(P, now):
+            n_tr = put_state(tr, n_tr, t, now.x[H], now.x[V])
+        edge = at_rest(R, y, now.x[V], lim.res, W) if lim.certify and coupled else -1.0
+        if edge >= 0.0:
+            return End(now, FINAL, -1, max(edge, final_speeds(kin, now, lim.res, W.vec))), n_tr, steps, nfev
+        if lim.certify and not coupled and sealed(S, C, now):
             return End(now, SEALED, -1, 0.0), n_tr, steps, nfev
         if t >= lim.t_stop:
             return End(now, LIMIT, ST_T_MAX, 0.0), n_tr, steps, nfev
+
+
+@jit
+def _samples(R, y, h, Q, k, s, t, now, tr, n_tr):
+    """States at the sample points inside an accepted step, up to its first event (k, s)."""
+    for j in range(1, N_SAMPLES):
+        sj = j / N_SAMPLES
+        if k >= 0 and sj >= s:
+            break
+        dense.evaluate(y, h, Q, sj, now.x[H])
+        velocities(R.S, R.C, R.f, R.x0[H], R.x0[V], now.x[H], R.vec[U], now.x[V])
+        n_tr = put_state(tr, n_tr, t + sj * h, now.x[H], now.x[V])
+    return n_tr

@@ -20,6 +20,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numba.extending import register_jitable
+
 
 
 def force_factor(h, hf=1.0):
@@ -47,6 +49,7 @@ def approach_integral(h):
     return -film_integral(h, 1.0)
 
 
+@register_jitable
 def f_scalar(h: float, hf: float) -> float:
     """Scalar fast path of :func:`force_factor` for the integrator's right-hand side."""
     if h >= hf:
@@ -55,13 +58,56 @@ def f_scalar(h: float, hf: float) -> float:
     return x * x / h
 
 
+#: within |u| < EDGE of the film edge (u = h/hf - 1) Phi is summed as its series
+EDGE = 0.25
+
+
+@register_jitable
 def phi_scalar(h: float, hf: float) -> float:
     """Scalar fast path of :func:`film_integral`: with u = h/hf - 1, Phi = log1p(u) - u + u**2/2,
-    which keeps the cancellation near the film edge (Phi ~ u**3 / 3) to a relative 3 eps / u**2."""
+    which keeps the cancellation near the film edge (Phi ~ u**3 / 3) to a relative 3 eps / u**2;
+    within EDGE of the edge its series sum_{k>=3} (-1)**(k+1) u**k / k instead, whose terms are all
+    negative, exact to round-off (some 25 terms at u = -EDGE, where the closed form would lose
+    1e-14)."""
     if h >= hf:
         return 0.0
     u = h / hf - 1.0
-    return math.log1p(u) - u + 0.5 * u * u
+    if u <= -EDGE:
+        return math.log1p(u) - u + 0.5 * u * u
+    total, term, k = 0.0, u * u * u, 3.0
+    while True:
+        add = term / k if k % 2.0 == 1.0 else -term / k
+        total += add
+        if abs(add) <= 1e-17 * abs(total) or total == 0.0:
+            return total
+        term *= u
+        k += 1.0
+
+
+@register_jitable
+def phi_step(h0: float, d: float, hf: float) -> float:
+    """Phi(h0 + d) - Phi(h0) (h0 in the film), without the cancellation of the difference: within
+    EDGE of the edge the series sum_k (-1)**(k+1) (u**k - u0**k) / k = (d/hf) sum_k (-1)**(k+1) P_k / k,
+    P_k = sum_j u**j u0**(k-1-j) (every term of one sign), else the closed form with log1p(d / h0);
+    exact to round-off in d, so that a change of a few ulp of h gives a change of Phi of that size."""
+    u0 = min(h0 - hf, 0.0) / hf             # (0 outside the film, where Phi = 0)
+    u = (h0 - hf + d) / hf                  # from d itself, not from the rounded h0 + d
+    if u >= 0.0:
+        return -phi_scalar(h0, hf)
+    if u0 > -EDGE and u > -EDGE:
+        P, up, total, k = 1.0, 1.0, 0.0, 1.0
+        while True:
+            up *= u0
+            P = u * P + up
+            k += 1.0
+            if k >= 3.0:
+                add = P / k if k % 2.0 == 1.0 else -P / k
+                total += add
+                if abs(add) <= 1e-17 * abs(total) or total == 0.0:
+                    return (u if h0 >= hf else d / hf) * total      # d itself: u - u0 rounds
+    if h0 >= hf:
+        return phi_scalar(h0 + d, hf)
+    return math.log1p(d / h0) - 2.0 * d / hf + d * (2.0 * h0 + d) / (2.0 * hf * hf)
 
 
 def invariants(St, h12, h23, v12, v23, hf23=1.0):
