@@ -64,6 +64,16 @@ def test_critical_St_does_not_depend_on_the_bracket(lo, hi):
     assert (out["below"].iloc[0], out["above"].iloc[0]) == ("FA", "NC")
 
 
+def test_critical_St_returns_every_boundary_of_a_bracket():
+    """The issue's case: [2, 20] holds FA/RNC at the window edge (5.19) and RNC/FS (figure 6's
+    scene with e_dry 0.9); both come back, in order, each found whatever the bracket."""
+    out = critical_St(2.0, 20.0, St_rtol=1e-7, h_min=0.05, e_dry=0.9, hf23=2.0)
+    assert list(zip(out["below"], out["above"])) == [("FA", "RNC"), ("RNC", "FS")]
+    assert list(out["bracket"]) == [0, 0]
+    tight = critical_St([5.3, 6.5], [5.4, 6.6], St_rtol=1e-7, scan=1, h_min=0.05, e_dry=0.9, hf23=2.0)
+    assert out["St"].to_numpy() == pytest.approx(tight["St"].to_numpy(), rel=2e-7)
+
+
 SOLVER = dict(rtol=1e-10, atol=1e-12, v_rest=1e-4)
 TRANSITIONS = {   # the paper check's converged values (figures/paper_check.csv; its bisection to 1e-5)
     "fig05.St_FA_NC": (dict(h_min=0.05, e_dry=1.0, hf23=1.0), "outcome", 4.7553978, [(4.0, 6.0), (4.7, 4.9)]),
@@ -86,7 +96,10 @@ def test_critical_St_gives_the_paper_checks_converged_transitions(name):
     kw = scene_kwargs(scene, SOLVER)
     lo, hi = np.array(brackets).T
     out = critical_St(lo, hi, St_rtol=1e-6, by=by, **kw)
-    St = out["St"].to_numpy()
+    below, above = name.split(".St_")[1].split("_")
+    mine = out[(out["below"] == below) & (out["above"] == above)]
+    assert sorted(mine["bracket"]) == list(range(len(brackets)))      # found in every bracket
+    St = mine["St"].to_numpy()
     assert St.max() - St.min() <= 2e-6 * St.min()            # whatever the starting bracket
     assert St == pytest.approx(recorded, abs=1e-5)
 

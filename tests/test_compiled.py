@@ -3,6 +3,7 @@ import json
 import os
 import subprocess
 import sys
+import time
 
 PROBE = r"""
 import json, sys, warnings
@@ -28,5 +29,9 @@ def test_compiles_once_with_one_line_then_loads_from_the_cache(tmp_path):
     assert lines == ["stokescradle: compiling the solver (once; later runs load it from the cache) ..."]
     counts = json.loads(first.stdout)
     assert counts and max(counts.values()) == 1, {k: n for k, n in counts.items() if n > 1}
+    t0 = time.perf_counter()
     again = subprocess.run([sys.executable, "-c", PROBE], env=env, capture_output=True, text=True, timeout=300)
     assert again.returncode == 0 and again.stderr.strip() == ""    # loaded, not compiled
+    # and loaded indeed (a cache entry whose key changes from process to process, as a closure
+    # over a compiled function's has, is silently compiled again: 13 s, not 1.5 s)
+    assert time.perf_counter() - t0 < 6.0

@@ -13,17 +13,28 @@ from stokescradle.integrate import dense, dopri, quadrature, roots, tableau
 
 
 @njit
-def _rhs(args, y):                        # a nonlinear, non-autonomous-looking test system
+def _rhs(args, y, out):                   # a nonlinear, non-autonomous-looking test system
     a, b = args
-    return (-a * y[1] - y[0] ** 3, b * y[0] - math.sin(y[1]))
+    out[0] = -a * y[1] - y[0] ** 3
+    out[1] = b * y[0] - math.sin(y[1])
 
 
 def _scipy_rhs(t, y, a=1.3, b=0.7):
-    return np.array(_rhs((a, b), (y[0], y[1])))
+    out = np.empty(2)
+    _rhs((a, b), np.asarray(y, float), out)
+    return out
 
 
 step, initial_step = dopri.dopri_for(_rhs)
 ARGS = (1.3, 0.7)
+
+
+def _step(y, f, h):
+    """One step from y (f = f(y)): (y_new, f_new, stages) as new arrays."""
+    K, y_new, tmp = np.empty((7, 2)), np.empty(2), np.empty(2)
+    K[0] = f
+    step(ARGS, np.asarray(y, float), h, K, y_new, tmp)
+    return y_new, K[6].copy(), K
 
 
 def test_tableau_is_scipys():
@@ -38,32 +49,35 @@ def test_one_step_and_its_stages_equal_scipys(h):
     f0 = _scipy_rhs(0.0, y0)
     K = np.empty((7, 2))
     y_s, f_s = rk_step(_scipy_rhs, 0.0, y0, f0, h, si.RK45.A, si.RK45.B, si.RK45.C, K)
-    y, f, stages = step(ARGS, tuple(y0), tuple(f0), h)
+    y, f, stages = _step(y0, f0, h)
     close = lambda a, b: np.allclose(a, b, rtol=0.0, atol=1e-15 * np.max(np.abs(b)))   # a few ulps: sums in another order
-    assert close(y, y_s) and close(f, f_s) and close(np.array(stages), K)
+    assert close(y, y_s) and close(f, f_s) and close(stages, K)
     # the interpolant: scipy's Q = K^T P, evaluated at several points of the step
-    Q = dense.coefficients(stages)
+    Q = np.empty((2, 4))
+    dense.coefficients(stages, Q)
     # Q = K^T P sums terms of size |K| |P| to far smaller values: round-off relative to the terms
-    assert np.allclose(np.array(Q), K.T @ si.RK45.P, rtol=0.0, atol=8e-16 * np.abs(K).max() * 4.0)
+    assert np.allclose(Q, K.T @ si.RK45.P, rtol=0.0, atol=8e-16 * np.abs(K).max() * 4.0)
     sol = si._ivp.rk.RkDenseOutput(0.0, h, y0, K.T @ si.RK45.P)
+    out = np.empty(2)
     for s in (0.0, 0.13, 0.5, 0.77, 1.0):
-        assert np.allclose(dense.evaluate(tuple(y0), h, Q, s), sol(s * h), rtol=0.0, atol=1e-15)
+        dense.evaluate(y0, h, Q, s, out)
+        assert np.allclose(out, sol(s * h), rtol=0.0, atol=1e-15)
 
 
 def test_steps_match_scipys_rk45_sequence():
     """Our step, error norm and controller on the same problem: the same accepted steps."""
     rtol, atol = 1e-8, 1e-10
     ref = si.RK45(_scipy_rhs, 0.0, np.array([0.8, -0.4]), 5.0, rtol=rtol, atol=atol)
-    y = (0.8, -0.4)
-    f = _rhs(ARGS, y)
-    h = initial_step(ARGS, y, f, 5.0, np.inf, rtol, atol)
+    y = np.array([0.8, -0.4])
+    f = _scipy_rhs(0.0, y)
+    h = initial_step(ARGS, y, f, 5.0, np.inf, rtol, atol, np.empty(2), np.empty(2))
     assert h == pytest.approx(ref.h_abs, rel=1e-14)
     t, times = 0.0, []
     while t < 5.0:
         rejected = 0.0
         while True:
             h = min(h, 5.0 - t)
-            y_new, f_new, K = step(ARGS, y, f, h)
+            y_new, f_new, K = _step(y, f, h)
             err = dopri.error_norm(K, h, y, y_new, rtol, atol)
             if err < 1.0:
                 break
@@ -82,11 +96,11 @@ def test_steps_match_scipys_rk45_sequence():
 def test_order_five_on_fixed_steps():
     """Halving a fixed step divides the error at t = 1 by 2**5 (design order)."""
     def solve(n):
-        y = (0.8, -0.4)
-        f = _rhs(ARGS, y)
+        y = np.array([0.8, -0.4])
+        f = _scipy_rhs(0.0, y)
         for _ in range(n):
-            y, f, _ = step(ARGS, y, f, 1.0 / n)
-        return np.array(y)
+            y, f, _ = _step(y, f, 1.0 / n)
+        return y
     ref = solve(4096)
     ns = np.array([32, 64, 128])           # coarser steps are still pre-asymptotic here
     err = [np.linalg.norm(solve(n) - ref) for n in ns]

@@ -9,6 +9,7 @@ import sys
 import numpy as np
 import pytest
 
+import stokescradle
 from stokescradle import simulate, simulate_many
 from stokescradle.soft import SoftContact
 
@@ -83,7 +84,7 @@ def test_the_dem_table_gives_e_wet_by_5_11_and_says_what_St_is(tmp_path):
                          capture_output=True, text=True, timeout=120)
     assert run.returncode == 0, run.stderr
     text = out.read_text()
-    assert "REDUCED mass and radius" in text and "rho v d / (9 mu)" in text and "0.2.0" in text
+    assert "REDUCED mass and radius" in text and "rho v d / (9 mu)" in text and stokescradle.__version__ in text
     import pandas as pd
     df = pd.read_csv(out, comment="#")
     St_s = _St_s(0.05, 0.9)

@@ -148,7 +148,8 @@ def main(argv=None) -> int:
             return _table(a)
         c = _collision(a)
         s = Settings(rtol=a.rtol, atol=a.atol, t_max=a.t_max, method=a.method)
-        r = run(c, s, record=a.arrays) if a.model == "exact" else run_model(c, s, a.model)
+        r = (run(c.chain(), s, record=a.arrays, params=c) if a.model == "exact"
+             else run_model(c.chain(), s, a.model, params=c))
     except (ValueError, TypeError, OSError) as err:
         print(f"error: {err}", file=sys.stderr)
         return 2

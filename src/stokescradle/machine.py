@@ -17,7 +17,12 @@ integrated by Dormand-Prince 5(4), or by a scipy solver as a stepper of this sam
   neighbour's impulse makes it close) or until its contact force turns tensile (RELEASE), and a
   run certified at rest keeps it.  If a chain alternates between pairs with speeds shrinking
   geometrically (the inelastic collapse, e_dry < 7 - 4 sqrt 3 for three spheres), its limit, the
-  pairs of the chain shut and at rest, is taken once their speeds fall below 1e-15 of the start;
+  pairs of the chain shut and at rest, is taken once their speeds fall below 1e-15 of the start.
+  The same collapse can run across flights, which this rule does not take to its limit: in a
+  long chain at low St (seven equal spheres, St 2-3, e_dry 0.9) two pairs at their contact gaps
+  hit each other in turn at resting speeds, the flights between shrinking geometrically to a
+  limit time, while the films around them do not push them shut; such a run ends at
+  ``max_events``, ``undetermined``;
 * bookkeeping: the events, each pair's speed when it first separates (``e_s``; e12_s for the 1-2
   pair) and whether, after the first contact, every pair was out of its film at once (the ``FS/``
   prefix).
@@ -46,6 +51,7 @@ Limits: ``t_max``, ``max_events`` (events recorded), ``max_steps`` (integrator s
 chain length end a run that has not been certified, with the status that says which.
 """
 import math
+import types
 from collections import namedtuple
 
 import numpy as np
@@ -315,8 +321,8 @@ def converged(r, r2):
     if r2.status != ST_AMBIGUOUS:
         return _merged(r, r2, r2.status, r2.zero), False
     if r2.decisive <= 0.1 * r.decisive or r2.decisive <= 1e3 * EPS * r2.scale:
-        return _merged(r, r2, ST_CERTIFIED, 2), False
-    return _merged(r, r2, ST_ZERO_UNDECIDED, 0), r2.decisive <= 10.0 * r.decisive
+        return _merged(r, r2, np.int64(ST_CERTIFIED), np.int64(2)), False
+    return _merged(r, r2, np.int64(ST_ZERO_UNDECIDED), np.int64(0)), r2.decisive <= 10.0 * r.decisive
 
 
 @jit
@@ -334,86 +340,93 @@ def finer(N, decisive, scale):
                     N.exact_pairs, factor)
 
 
-def machine_for(integrated, model, compile=True):
-    """(attempt, run_many): the phase loop with ``integrated`` (the integrated phase, with the
-    signature of :func:`stokescradle.phases.coupled.integrated_phase`) as the stepper of the phases
-    that need one, recorded as ``model``.  With ``compile`` the loop is compiled (the DOP54
-    machine); without, it runs in Python and calls the compiled phases and transitions, so that a
-    scipy solver can be the stepper (:mod:`stokescradle.scipy_stepper`): one loop either way."""
-    deco = jit if compile else (lambda fn: fn)
-
-    @deco
-    def attempt(S, pairs, N, rec, ev, tr, ph, B):
-        """One run of the chain with parameters ``S`` and initial state from its rows ``pairs`` to a
-        certified end or a limit; with ``rec.record`` the final phase is recorded once more, to
-        ``rec.t_out``, after the end is certain."""
-        kin = layout.initial(pairs, B.cur)
-        book, n_ev, status = begin(S, kin, B.C, N, ev)
-        spare = B.nxt
-        n_tr, n_ph, steps, nfev = np.int64(0), np.int64(0), np.int64(0), np.int64(0)
-        final, decisive, exact, replay = copy_into(kin, B.final), 0.0, N.exact_pairs, False
-        first = B.first
-        while status == RUNNING or replay:
-            res, book = resolution(S, B.C, N, kin, book, B.Ku)
-            lim = Lim(N.t_max, True, rec.record, res)
-            if replay:
-                kin, lim = first, Lim(rec.t_out if rec.t_out > final.t else final.t, False, True, 0.0)
-            elif rec.record:
-                first = copy_into(kin, B.first)
-            n_first, kind = n_tr, phase_kind(kin)
-            couple(S, kin.f, B.C)
-            if kind == FREE:
-                end, n_tr = free_phase(S, kin, lim, spare, tr, n_tr)
-                used = CLOSED
-            elif kind != COUPLED and exact:
-                end, n_tr = pair_phase(S, B.C, kin, lim, spare, tr, n_tr)
-                used = QUADRATURE
-            else:
-                invariants(S, B.C, kin, B.Ku[1], B.Ku[0])
-                end, n_tr, steps, nfev = integrated(S, B.C, B.Ku[0], N, kin, lim, spare, tr, n_tr, steps, nfev,
-                                                    B.W)
-                used = model
-            if replay:
-                n_tr = put_state(tr, n_tr, end.kin.t, end.kin.x[H], end.kin.x[V])
-                break
-            n_ph = put_row(ph, n_ph, kin.t, float(kind), float(used))
-            exact = N.exact_pairs or end.kind == SEALED
-            if end.kind == FINAL:
-                final, decisive, n_tr = copy_into(end.kin, B.final), end.zero, n_first
-            elif rec.record:
-                n_tr = put_state(tr, n_tr, end.kin.t, end.kin.x[H], end.kin.x[V])
-            if used == model:
-                book = Book(book.n_contacts, book.contacted, book.full_sep, book.e_s, True, book.scale)
-            book, n_ev, status = transition(S, B.C, N, end, book, ev, n_ev)
-            kin, spare = end.kin, kin
-            replay = rec.record and (status == ST_CERTIFIED or status == ST_AMBIGUOUS)
-        if status != ST_CERTIFIED and status != ST_AMBIGUOUS:
-            final = copy_into(kin, B.final)
-        return summary(final, kin, book, status, decisive, nfev, steps, n_ev, n_tr, n_ph)
-
-    @deco
-    def run_many(St, pairs, spheres, N, rec, ev, tr, ph, summ, per_pair):
-        """One run to a certified end or a limit for every chain of the batch (:mod:`stokescradle.layout`),
-        summaries into ``summ`` and ``per_pair``; the logs ``ev`` (events), ``tr`` (states, if
-        ``rec.record``) and ``ph`` (phases) hold the last chain (pass empty ones for summaries only)
-        and, when the convergence test ran, its second run."""
-        B = new_buffers(pairs.shape[2])
-        for j in range(St.size):
-            S = layout.scene(St[j], pairs[j], spheres[j])
-            r = attempt(S, pairs[j], N, rec, ev, tr, ph, B)
-            if r.status == ST_AMBIGUOUS:            # the convergence test (module docstring)
-                N2 = tighter(N)
-                r2, resolved = converged(r, attempt(S, pairs[j], N2, rec, ev, tr, ph, B))
-                if resolved:                        # a real speed: a run that lets its sign decide
-                    r3 = attempt(S, pairs[j], finer(N2, r2.decisive, r2.scale), rec, ev, tr, ph, B)
-                    r2 = _merged(r2, r3, r3.status, r3.zero) if r3.status != ST_AMBIGUOUS else converged(r2, r3)[0]
-                r = r2
-            layout.write(r, summ[j], per_pair[j])
-
-    return attempt, run_many
+#: the stepper of the phases that need one, and its entry in MODELS: globals of :func:`attempt`,
+#: so that the compiled loop is cached (numba cannot cache a closure over a compiled function)
+#: and :func:`machine_for` can run the same loop in Python with another stepper
+stepper_phase, STEPPER = integrated_phase, DOP54
 
 
-_, run_many = machine_for(integrated_phase, DOP54)
+@jit
+def attempt(S, pairs, N, rec, ev, tr, ph, B):
+    """One run of the chain with parameters ``S`` and initial state from its rows ``pairs`` to a
+    certified end or a limit; with ``rec.record`` the final phase is recorded once more, to
+    ``rec.t_out``, after the end is certain."""
+    kin = layout.initial(pairs, B.cur)
+    book, n_ev, status = begin(S, kin, B.C, N, ev)
+    spare = B.nxt
+    n_tr, n_ph, steps, nfev = np.int64(0), np.int64(0), np.int64(0), np.int64(0)
+    final, decisive, exact, replay = copy_into(kin, B.final), 0.0, N.exact_pairs, False
+    first = B.first
+    while status == RUNNING or replay:
+        res, book = resolution(S, B.C, N, kin, book, B.Ku)
+        lim = Lim(N.t_max, True, rec.record, res)
+        if replay:
+            kin, lim = first, Lim(rec.t_out if rec.t_out > final.t else final.t, False, True, 0.0)
+        elif rec.record:
+            first = copy_into(kin, B.first)
+        n_first, kind = n_tr, phase_kind(kin)
+        couple(S, kin.f, B.C)
+        if kind == FREE:
+            end, n_tr = free_phase(S, kin, lim, spare, tr, n_tr)
+            used = CLOSED
+        elif kind != COUPLED and exact:
+            end, n_tr = pair_phase(S, B.C, kin, lim, spare, tr, n_tr)
+            used = QUADRATURE
+        else:
+            invariants(S, B.C, kin, B.Ku[1], B.Ku[0])
+            end, n_tr, steps, nfev = stepper_phase(S, B.C, B.Ku[0], N, kin, lim, spare, tr, n_tr, steps, nfev,
+                                                   B.W)
+            used = STEPPER
+        if replay:
+            n_tr = put_state(tr, n_tr, end.kin.t, end.kin.x[H], end.kin.x[V])
+            break
+        n_ph = put_row(ph, n_ph, kin.t, float(kind), float(used))
+        exact = N.exact_pairs or end.kind == SEALED
+        if end.kind == FINAL:
+            final, decisive, n_tr = copy_into(end.kin, B.final), end.zero, n_first
+        elif rec.record:
+            n_tr = put_state(tr, n_tr, end.kin.t, end.kin.x[H], end.kin.x[V])
+        if used == STEPPER:
+            book = Book(book.n_contacts, book.contacted, book.full_sep, book.e_s, True, book.scale)
+        book, n_ev, status = transition(S, B.C, N, end, book, ev, n_ev)
+        kin, spare = end.kin, kin
+        replay = rec.record and (status == ST_CERTIFIED or status == ST_AMBIGUOUS)
+    if status != ST_CERTIFIED and status != ST_AMBIGUOUS:
+        final = copy_into(kin, B.final)
+    return summary(final, kin, book, status, decisive, nfev, steps, n_ev, n_tr, n_ph)
+
+
+@jit
+def run_many(St, pairs, spheres, N, rec, ev, tr, ph, summ, per_pair):
+    """One run to a certified end or a limit for every chain of the batch (:mod:`stokescradle.layout`),
+    summaries into ``summ`` and ``per_pair``; the logs ``ev`` (events), ``tr`` (states, if
+    ``rec.record``) and ``ph`` (phases) hold the last chain (pass empty ones for summaries only)
+    and, when the convergence test ran, its second run."""
+    B = new_buffers(pairs.shape[2])
+    for j in range(St.size):
+        S = layout.scene(St[j], pairs[j], spheres[j])
+        r = attempt(S, pairs[j], N, rec, ev, tr, ph, B)
+        if r.status == ST_AMBIGUOUS:            # the convergence test (module docstring)
+            N2 = tighter(N)
+            r2, resolved = converged(r, attempt(S, pairs[j], N2, rec, ev, tr, ph, B))
+            if resolved:                        # a real speed: a run that lets its sign decide
+                r3 = attempt(S, pairs[j], finer(N2, r2.decisive, r2.scale), rec, ev, tr, ph, B)
+                r2 = _merged(r2, r3, r3.status, r3.zero) if r3.status != ST_AMBIGUOUS else converged(r2, r3)[0]
+            r = r2
+        layout.write(r, summ[j], per_pair[j])
+
+
+def machine_for(integrated, model):
+    """:func:`run_many` as plain Python, calling the compiled phases and transitions, with
+    ``integrated`` (the signature of :func:`stokescradle.phases.coupled.integrated_phase`) as the
+    stepper, recorded as ``model``: so that a scipy solver can be the stepper
+    (:mod:`stokescradle.scipy_stepper`), one loop either way.  The same code objects, with the
+    stepper rebound among their globals."""
+    env = dict(globals(), stepper_phase=integrated, STEPPER=model)
+    env["attempt"] = types.FunctionType(attempt.py_func.__code__, env, "attempt")
+    return types.FunctionType(run_many.py_func.__code__, env, "run_many")
+
+
 
 
 def warm(part="all"):

@@ -9,7 +9,10 @@ from .params import PRESETS
 
 
 def grid(spec):
-    return np.linspace(spec["start"], spec["stop"], int(spec["num"]))
+    """The points of a config range: ``num`` from ``start`` to ``stop``, evenly spaced, or
+    geometrically with ``scale: log``."""
+    space = np.geomspace if spec.get("scale", "linear") == "log" else np.linspace
+    return space(spec["start"], spec["stop"], int(spec["num"]))
 
 
 def scene_kwargs(scene: dict, solver: dict) -> dict:

@@ -87,6 +87,14 @@ def phase_for(method):
     return functools.partial(_phase, method)
 
 
+def _rhs(R, out, t, y):
+    """The reduced system's right-hand side for scipy.  A trial step that takes a gap through
+    zero gives nan, on which scipy's step-size loop never ends: a huge finite derivative instead
+    makes it reject the step and shrink, as the compiled stepper does."""
+    coupled.rhs(R, np.ascontiguousarray(y), out)
+    return np.nan_to_num(out, nan=1e300, posinf=1e300, neginf=-1e300)
+
+
 def _phase(method, S, C, K, N, kin, lim, out, tr, n_tr, steps, nfev, W):
     R = coupled.reduced(S, C, K, kin, W)
     coupled.arm(R, W.armed)
@@ -94,7 +102,7 @@ def _phase(method, S, C, K, N, kin, lim, out, tr, n_tr, steps, nfev, W):
     if is_coupled and lim.certify:
         coupled.clusters(R, W)
     now = copy_into(kin, out)
-    fun = lambda t, y: (coupled.rhs(R, np.ascontiguousarray(y), W.vec[coupled.F1]), W.vec[coupled.F1].copy())[1]   # noqa: E731
+    fun = functools.partial(_rhs, R, W.vec[coupled.F1])
     y0 = kin.x[H].copy()
     f0 = fun(kin.t, y0)
     fire = coupled.start_signs(R, y0, f0, W.armed, W.signs, W.ev)
@@ -141,4 +149,4 @@ def _phase(method, S, C, K, N, kin, lim, out, tr, n_tr, steps, nfev, W):
 @functools.cache
 def run_many_for(method):
     """:func:`stokescradle.machine.run_many`'s signature, with ``method`` as the stepper."""
-    return machine.machine_for(phase_for(method), machine.SCIPY, compile=False)[1]
+    return machine.machine_for(phase_for(method), machine.SCIPY)

@@ -13,7 +13,7 @@ import pandas as pd
 
 from .batch import simulate_many
 from .params import resolve_Pg
-from .validate import check, choice, number
+from .validate import check, choice, count, number
 
 COLUMNS = ["St", "outcome", "e12", "e23", "e12_s", "n_contacts", "t_end"]
 LABELS = {
@@ -24,24 +24,28 @@ LABELS = {
 }
 
 
-def _many(St, kw, progress=False):
+def _many(St, kw, progress=None):
     """simulate_many at these St (scalar keywords shared, array keywords per point); a
     ``Pg_ref`` keyword means fixed spheres and liquid with varying impact speed, Pg = Pg_ref / St
     (Eq. 6.7)."""
     St = np.asarray(St, float)
+    progress = St.size >= 1000 if progress is None else progress
     return simulate_many(St=St, progress=progress, **resolve_Pg(kw, St))
 
 
-def bisect(lo, hi, kw, xtol, by="outcome", relative=False, keep=None):
+def bisect(lo, hi, kw, xtol, by="outcome", relative=False, keep=None, ends=None, many=_many):
     """Halve all brackets [lo, hi] (arrays; labels differ at the ends) at once.
 
-    ``kw`` values may be arrays matching ``lo``.  Returns (St_boundary, label_below, label_above)
+    ``kw`` values may be arrays matching ``lo``; ``ends`` the labels at (lo, hi) if already
+    known; ``many(St, kw)`` the batch that simulates them (default: the paper's three spheres by
+    :func:`stokescradle.batch.simulate_many`).  Returns (St_boundary, label_below, label_above)
     arrays; rows of every simulated midpoint are appended to the list ``keep`` if given.
     """
     lo, hi = np.array(lo, float), np.array(hi, float)
     label = LABELS[by]
-    la = np.array(label(_many(lo, kw)))
-    lb = np.array(label(_many(hi, kw)))
+    if ends is None:
+        ends = label(many(lo, kw)), label(many(hi, kw))
+    la, lb = (np.array(x) for x in ends)
     if np.any(la == lb):
         bad = int(np.nonzero(la == lb)[0][0])
         raise ValueError(f"lo/hi: the bracket [{lo[bad]}, {hi[bad]}] has the same label {la[bad]!r} at both ends")
@@ -53,7 +57,7 @@ def bisect(lo, hi, kw, xtol, by="outcome", relative=False, keep=None):
         j = np.nonzero(open_)[0]
         mid = 0.5 * (lo[j] + hi[j])
         sub = {k: (np.asarray(v)[j] if np.ndim(v) else v) for k, v in kw.items()}
-        df = _many(mid, sub)
+        df = many(mid, sub)
         if keep is not None:
             keep.append(df)
         lm = label(df)
@@ -64,17 +68,24 @@ def bisect(lo, hi, kw, xtol, by="outcome", relative=False, keep=None):
     return 0.5 * (lo + hi), la, lb
 
 
-def critical_St(lo, hi, St_rtol=1e-6, by="outcome", **kw):
-    """Stokes numbers of an outcome change, bisected to ``St_rtol`` relative, batched over brackets.
+def critical_St(lo, hi, St_rtol=1e-6, by="outcome", scan=32, **kw):
+    """Every Stokes number in each bracket [lo, hi] where the label changes, bisected to
+    ``St_rtol`` relative, batched over all brackets.
 
-    ``lo``/``hi`` are scalars or arrays (one bracket each; other keywords, those of
-    :func:`stokescradle.simulate_many` including its ``rtol``/``atol``, broadcast with them).
-    Returns a DataFrame with columns St, below, above (one row per bracket, input order).  A
-    bracket may be given in either order; its ends must differ and have different labels.
+    ``lo``/``hi`` are scalars or arrays (one bracket each, in either order; other keywords, those
+    of :func:`stokescradle.simulate_many` including its ``rtol``/``atol``, broadcast with them).
+    Each bracket is first scanned at its ends and ``scan`` interior points, geometrically spaced;
+    every change of label between neighbouring points is bisected (a bracket with one label
+    everywhere on the scan gives no row).  So a bracket holding several boundaries returns all of
+    them; two boundaries closer than the scan spacing, with the same label on both sides, are
+    not seen: ``scan`` sets that resolution.  Returns a DataFrame with columns bracket (the
+    bracket's index in the input), St, below, above: one row per boundary, by bracket and St.
     """
     by = choice("by", by, tuple(LABELS))
     St_rtol = number("St_rtol", St_rtol)
     check("St_rtol", St_rtol, 1e-12 <= St_rtol <= 0.1, "in [1e-12, 0.1]")
+    scan = count("scan", scan)
+    check("scan", scan, scan <= 10_000, "in [1, 10000]")
     lo, hi = (_bracket_end(name, v) for name, v in (("lo", lo), ("hi", hi)))
     try:
         lo, hi = np.broadcast_arrays(lo, hi)
@@ -84,10 +95,19 @@ def critical_St(lo, hi, St_rtol=1e-6, by="outcome", **kw):
     if same.size:
         raise ValueError(f"lo/hi: bracket {int(same[0])} is empty (lo = hi = {lo[same[0]]})")
     lo, hi = np.minimum(lo, hi), np.maximum(lo, hi)
-    n = lo.size
+    n, m = lo.size, scan + 2
     kw = {k: (np.broadcast_to(v, (n,)).copy() if np.ndim(v) else v) for k, v in kw.items()}
-    St, la, lb = bisect(lo.copy(), hi.copy(), kw, St_rtol, by=by, relative=True)
-    return pd.DataFrame(dict(St=St, below=la, above=lb))
+    grid = lo[:, None] * (hi / lo)[:, None] ** (np.arange(m) / (m - 1))
+    grid[:, -1] = hi
+    labels = LABELS[by](_many(grid.ravel(), {k: (np.repeat(v, m) if np.ndim(v) else v)
+                                             for k, v in kw.items()})).reshape(n, m)
+    i, k = np.nonzero(labels[:, :-1] != labels[:, 1:])
+    if not i.size:
+        return pd.DataFrame(dict(bracket=np.zeros(0, int), St=np.zeros(0), below=[], above=[]))
+    sub = {key: (v[i] if np.ndim(v) else v) for key, v in kw.items()}
+    St, la, lb = bisect(grid[i, k], grid[i, k + 1], sub, St_rtol, by=by, relative=True,
+                        ends=(labels[i, k], labels[i, k + 1]))
+    return pd.DataFrame(dict(bracket=i, St=St, below=la, above=lb))
 
 
 def _bracket_end(name, v):
@@ -117,7 +137,7 @@ def sweep_St(St_grid, xtol=1e-4, **kw):
     return df.reset_index(drop=True), bounds
 
 
-def outcome_map(St_grid, y_name, y_grid, xtol=1e-3, y_levels=0, **kw):
+def outcome_map(St_grid, y_name, y_grid, xtol=1e-3, y_levels=0, many=_many, **kw):
     """Outcome segments along lines y = const: columns y, St_lo, St_hi, outcome; and the
     boundaries (y, St, below, above).
 
@@ -126,17 +146,18 @@ def outcome_map(St_grid, y_name, y_grid, xtol=1e-3, y_levels=0, **kw):
     begins or ends between them, so its edge runs along y there) a line is added halfway, up to
     ``y_levels`` times: the edge is located to 2**-y_levels of the line spacing in y, at a cost that
     grows with the number of such places, not with the area.  The result depends only on the two
-    lines of each interval, so a map computed in blocks of intervals is the same map.
+    lines of each interval, so a map computed in blocks of intervals is the same map.  ``many``:
+    the batch, as in :func:`bisect` (the keyword ``y_name`` is one of its keywords).
     """
     y_grid = np.asarray(y_grid, float)
-    lines = _map_lines(np.asarray(St_grid, float), y_name, y_grid, xtol, kw)
+    lines = _map_lines(np.asarray(St_grid, float), y_name, y_grid, xtol, kw, many)
     order = sorted(lines)
     todo = [(a, b) for a, b in zip(order, order[1:]) if lines[a][0] != lines[b][0]]
     for _ in range(y_levels):
         if not todo:
             break
         mids = np.array([0.5 * (a + b) for a, b in todo])
-        lines.update(_map_lines(np.asarray(St_grid, float), y_name, mids, xtol, kw))
+        lines.update(_map_lines(np.asarray(St_grid, float), y_name, mids, xtol, kw, many))
         todo = [iv for (a, b), m in zip(todo, mids) for iv in ((a, m), (m, b))
                 if lines[iv[0]][0] != lines[iv[1]][0]]
     segs, bounds = [], []
@@ -150,15 +171,15 @@ def outcome_map(St_grid, y_name, y_grid, xtol=1e-3, y_levels=0, **kw):
             pd.DataFrame(bounds, columns=[y_name, "St", "below", "above"]))
 
 
-def _map_lines(St_grid, y_name, ys, xtol, kw):
+def _map_lines(St_grid, y_name, ys, xtol, kw, many):
     """{y: (outcomes along the line, bisected St of each change)} for the lines y in ``ys``."""
     S, Y = np.meshgrid(St_grid, ys)
-    grid = _many(S.ravel(), dict(kw, **{y_name: Y.ravel()}), progress=S.size >= 1000)
+    grid = many(S.ravel(), dict(kw, **{y_name: Y.ravel()}))
     out = grid["outcome"].to_numpy().reshape(S.shape)
     li, ci = np.nonzero(out[:, :-1] != out[:, 1:])
     edges = np.array([])
     if li.size:
-        edges, _, _ = bisect(St_grid[ci], St_grid[ci + 1], dict(kw, **{y_name: ys[li]}), xtol)
+        edges, _, _ = bisect(St_grid[ci], St_grid[ci + 1], dict(kw, **{y_name: ys[li]}), xtol, many=many)
     lines = {}
     for r, y in enumerate(ys):
         sel = li == r

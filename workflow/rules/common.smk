@@ -3,7 +3,7 @@
 # package's __init__ imports nothing at import time, so it adds nothing but itself). Only
 # module-level imports count: an import inside a function is a deliberate cut (simulate imports
 # the scipy driver only for method != "DOP54"), and a rule that takes that path names the module
-# itself (the method studies name "scipy_driver").
+# itself (the method studies name "scipy_stepper").
 import ast
 
 import yaml

@@ -5,7 +5,7 @@ rule methods_study:
     input:
         script="workflow/scripts/methods.py",
         compiled=rules.compile.output[0],
-        package=package_sources("precision", "scipy_driver", "plotting", "io"),
+        package=package_sources("precision", "scipy_stepper", "plotting", "io"),
     output:
         csv="figures/{study}.csv",
         pdf=report(

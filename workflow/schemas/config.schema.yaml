@@ -15,6 +15,7 @@ definitions:
       start: {type: number}
       stop: {type: number}
       num: {type: integer, minimum: 2}
+      scale: {enum: [linear, log]}
   scene:
     type: object
     additionalProperties: false

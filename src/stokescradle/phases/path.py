@@ -151,11 +151,11 @@ def line(P, S, K, hf, h0, v0):
         width = ZONE * (hf - h0)
         if x0 >= width:
             return L
-        return _with_zone(L, hf + x0, x0, -1.0, x0 + width, False)
+        return _with_zone(L, hf + x0, x0, -1.0, x0 + width, np.bool_(False))
     L = Line(S, K, hf, h0, sigma, h_star, np.nan, np.nan, 0.0, np.nan, np.nan, False, S * v0)
     if not h_star > 0.0 or h_star == h0:
         return L
-    return _with_zone(L, h_star, h_star - hf, -sigma, ZONE * abs(h0 - h_star), True)
+    return _with_zone(L, h_star, h_star - hf, -sigma, ZONE * abs(h0 - h_star), np.bool_(True))
 
 
 @jit
@@ -163,7 +163,7 @@ def stay_at_edge(L):
     """The path of an opening pair taken to stay at its film edge (its exit speed zero by the rule
     of :mod:`stokescradle.machine`): K = 0, a stall at the edge, approached as T ~ 1/(hf - h)**2."""
     M = Line(L.S, 0.0, L.hf, L.h0, 1.0, L.hf, np.nan, np.nan, 0.0, np.nan, np.nan, False, phi(L.h0, L.hf))
-    return _with_zone(M, L.hf, 0.0, -1.0, ZONE * (L.hf - L.h0), True)
+    return _with_zone(M, L.hf, 0.0, -1.0, ZONE * (L.hf - L.h0), np.bool_(True))
 
 
 @jit
@@ -233,7 +233,10 @@ def _power_gap(L, a, n):
 def contact_gap(P, L):
     """The gap of the first contact of a closing pair, or -1 if it stalls first."""
     best = -1.0
-    if P.h_min > 0.0 and excess(L, P.h_min) > 0.0:
+    # a stall gap found at or above h_min means the pair arrives there at zero speed within
+    # round-off (excess ~ eps): it stalls, whichever sign the excess has, so that the time to the
+    # end never crosses the pole at h*
+    if P.h_min > 0.0 and excess(L, P.h_min) > 0.0 and L.h_star < P.h_min:
         best = min(P.h_min, L.h0)
     if P.inv_Pg > 0.0:
         best = max(best, _power_gap(L, 1.0 / P.inv_Pg, 2.0))

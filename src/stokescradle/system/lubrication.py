@@ -60,6 +60,8 @@ def f_scalar(h: float, hf: float) -> float:
 
 #: within |u| < EDGE of the film edge (u = h/hf - 1) Phi is summed as its series
 EDGE = 0.25
+#: the series' terms fall by EDGE each: 1e-17 is reached within 30; a nan argument stops here
+MAX_TERMS = 64.0
 
 
 @register_jitable
@@ -75,13 +77,14 @@ def phi_scalar(h: float, hf: float) -> float:
     if u <= -EDGE:
         return math.log1p(u) - u + 0.5 * u * u
     total, term, k = 0.0, u * u * u, 3.0
-    while True:
+    while k < MAX_TERMS:            # |u| < 1/4: 1e-17 is reached by k = 28; a nan h ends here
         add = term / k if k % 2.0 == 1.0 else -term / k
         total += add
         if abs(add) <= 1e-17 * abs(total) or total == 0.0:
             return total
         term *= u
         k += 1.0
+    return math.nan
 
 
 @register_jitable
@@ -96,7 +99,7 @@ def phi_step(h0: float, d: float, hf: float) -> float:
         return -phi_scalar(h0, hf)
     if u0 > -EDGE and u > -EDGE:
         P, up, total, k = 1.0, 1.0, 0.0, 1.0
-        while True:
+        while k < MAX_TERMS:
             up *= u0
             P = u * P + up
             k += 1.0
@@ -105,6 +108,7 @@ def phi_step(h0: float, d: float, hf: float) -> float:
                 total += add
                 if abs(add) <= 1e-17 * abs(total) or total == 0.0:
                     return (u if h0 >= hf else d / hf) * total      # d itself: u - u0 rounds
+        return math.nan
     if h0 >= hf:
         return phi_scalar(h0 + d, hf)
     return math.log1p(d / h0) - 2.0 * d / hf + d * (2.0 * h0 + d) / (2.0 * hf * hf)
