@@ -31,6 +31,7 @@ include: "workflow/rules/notebooks.smk"
 include: "workflow/rules/methods.smk"
 include: "workflow/rules/docs.smk"
 include: "workflow/rules/models.smk"
+include: "workflow/rules/chains.smk"
 
 
 rule all:
@@ -43,6 +44,7 @@ rule all:
         "figures/pairwise_models.csv",
         "figures/pairwise_models.pdf",
         "figures/paper_method_scan.csv",
+        expand("figures/{study}.{ext}", study=["cradle", "striker", "wall"], ext=["csv", "json", "pdf"]),
         expand(
             "figures/{study}.{ext}",
             study=["work_precision", "stability"],

@@ -12,8 +12,13 @@ the medians too):
     is); on every ``--stride``-th point;
 (b) the ece98a9 machine (this repository before the reduced system and the exact 1-D phases),
     loaded from the git history, at the tolerance that gives it the target accuracy;
+(b2) the 2186869 package (the last three-sphere-only core, before the N-sphere one), loaded from
+    the git history as a package of its own, its ``simulate_many`` at ``--rtol``;
 (c) this package's ``simulate_many`` (validation and DataFrame included) at ``--rtol``, and (c')
-    its compiled loop alone (``stokescradle.machine.run_many``, as (b) is).
+    its compiled loop alone (``stokescradle.runner.run`` on packed chains, as (b) is).
+
+Each of (b2), (c) is run at ``--rtol`` (atol = rtol / 100); the share of ``undetermined`` is
+printed, since a speed holds only at a tolerance that leaves none on the scene.
 
 Accuracy: the largest |e23| error and the share of outcomes that differ from a reference, the
 package at rtol 1e-12, atol 1e-14, on the baseline's points.  Also printed: integrator steps and
@@ -32,9 +37,8 @@ from pathlib import Path
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from stokescradle import machine, simulate, simulate_many
-from stokescradle.outcome import machine_numerics
-from stokescradle.params import Settings
+from stokescradle import runner, simulate, simulate_many
+from stokescradle.params import Chain, Settings
 
 ap = argparse.ArgumentParser()
 ap.add_argument("--nx", type=int, default=60)
@@ -104,14 +108,23 @@ def run_old(M, S, D, rtol):
     return labels, np.where(out_i[:, 2] == 1, np.abs(out_f[:, 1]), 0.0), out_f[:, 4]
 
 
-def run_kernel(S, D, rtol):
-    n = S.size
-    Ps = np.column_stack([S, np.full(n, E_DRY), np.ones(n), np.full(n, H_MIN), np.zeros(n), np.zeros(n)])
-    out_i = np.zeros((n, len(machine.INT_COLUMNS)), np.int64)
-    out_f = np.zeros((n, len(machine.FLOAT_COLUMNS)))
-    logs = np.empty((0, 3)), np.empty((0, 5)), np.empty((0, 3))
-    machine.run_many(Ps, D + 1.0, np.zeros(n, bool), machine_numerics(Settings(rtol=rtol, atol=rtol / 100)),
-                     machine.Rec(False, np.nan), *logs, out_i, out_f)
+def previous_package(commit="2186869"):
+    """The package as of ``commit``, from the git history, importable as ``sc<commit>``."""
+    root = Path(tempfile.mkdtemp())
+    tar = subprocess.run(["git", "archive", commit, "src/stokescradle"], check=True, capture_output=True).stdout
+    subprocess.run(["tar", "-x", "-C", str(root)], input=tar, check=True)
+    (root / "src" / "stokescradle").rename(root / f"sc{commit}")
+    sys.path.insert(0, str(root))
+    return importlib.import_module(f"sc{commit}.batch")
+
+
+def packed(S, D):
+    chains = [Chain(St=float(St), gaps=(1.0, 1.0 + float(d)), h_min=H_MIN, e_dry=E_DRY) for St, d in zip(S, D)]
+    return runner.pack(runner.chain_arrays(chains))
+
+
+def run_kernel(P, rtol):
+    return runner.run(P, Settings(rtol=rtol, atol=rtol / 100))
 
 
 S, D = (x.ravel() for x in np.meshgrid(np.linspace(3, 10, a.nx), np.linspace(0, 4, a.ny)))
@@ -122,8 +135,13 @@ M_old = old_machine()
 t0 = time.perf_counter()
 run_old(M_old, S[:2], D[:2], a.old_rtol)
 print(f"ece98a9 machine compiled in {time.perf_counter() - t0:.0f} s", flush=True)
+prev = previous_package()
+t0 = time.perf_counter()
+prev.simulate_many(St=S[:2], d23=D[:2], **kw)
+print(f"2186869 package compiled in {time.perf_counter() - t0:.0f} s", flush=True)
 simulate_many(St=S[:2], d23=D[:2], **kw)
-ta, tb, tc, td = [], [], [], []
+P = packed(S, D)
+ta, tb, tb2, tc, td = [], [], [], [], []
 for _ in range(a.rounds):
     t0 = time.perf_counter()
     base = [baseline(S[j], D[j]) for j in sub]
@@ -132,10 +150,13 @@ for _ in range(a.rounds):
     old = run_old(M_old, S, D, a.old_rtol)
     tb.append((time.perf_counter() - t0) / S.size)
     t0 = time.perf_counter()
+    mid = prev.simulate_many(St=S, d23=D, rtol=a.rtol, atol=a.rtol / 100, **kw)
+    tb2.append((time.perf_counter() - t0) / S.size)
+    t0 = time.perf_counter()
     new = simulate_many(St=S, d23=D, rtol=a.rtol, atol=a.rtol / 100, **kw)
     tc.append((time.perf_counter() - t0) / S.size)
     t0 = time.perf_counter()
-    run_kernel(S, D, a.rtol)
+    run_kernel(P, a.rtol)
     td.append((time.perf_counter() - t0) / S.size)
 ref = simulate_many(St=S[sub], d23=D[sub], rtol=1e-12, atol=1e-14, **kw)
 out_ref, e23_ref = ref["outcome"].str.removeprefix("FS/").to_numpy(), ref["e23"].to_numpy()
@@ -143,15 +164,19 @@ stats = [simulate(St=S[j], d23=D[j], rtol=a.rtol, atol=a.rtol / 100, record=Fals
 rows = [("(a) solve_ivp RK45 1e-8/1e-10, 4-D", ta, np.array([b[0] for b in base]), np.array([b[2] for b in base]),
          np.mean([b[3] for b in base])),
         (f"(b) ece98a9 machine {a.old_rtol:g}", tb, old[0][sub], old[1][sub], np.mean(old[2])),
+        (f"(b2) 2186869 package {a.rtol:g}", tb2, mid["outcome"].str.removeprefix("FS/").to_numpy()[sub],
+         mid["e23"].to_numpy()[sub], np.nan),
         (f"(c) this package {a.rtol:g}", tc, new["outcome"].str.removeprefix("FS/").to_numpy()[sub],
          new["e23"].to_numpy()[sub], np.mean([r.nfev for r in stats]))]
 for name, times, out, e23, nfev in rows:
     print(f"{name}: {min(times) * 1e6:9.1f} us per trajectory (median {np.median(times) * 1e6:.1f}); "
           f"outcome differs {np.mean(out != out_ref):.2%}; largest e23 error {np.max(np.abs(e23 - e23_ref)):.2e}; "
           f"RHS evaluations {nfev:.0f}")
+for name, df in (("(b2)", mid), ("(c)", new)):
+    print(f"{name} undetermined on the whole grid: {int((df['outcome'] == 'undetermined').sum())} of {len(df)}")
 print(f"(c') its compiled loop alone: {min(td) * 1e6:.1f} us per trajectory (median {np.median(td) * 1e6:.1f})")
-for name, times, ours in (("(a)/(c)", ta, tc), ("(b)/(c)", tb, tc), ("(b)/(c')", tb, td)):
-    print(f"ratio {name} = {min(times) / min(ours):.1f} (medians {np.median(times) / np.median(ours):.1f})")
+for name, times, ours in (("(a)/(c)", ta, tc), ("(b)/(c)", tb, tc), ("(b2)/(c)", tb2, tc), ("(b)/(c')", tb, td)):
+    print(f"ratio {name} = {min(times) / min(ours):.2f} (medians {np.median(times) / np.median(ours):.2f})")
 share = Counter(m for r in stats for _, _, m in r.phases)
 total = sum(share.values())
 print(f"(c) per trajectory: {np.mean([r.steps for r in stats]):.1f} integrator steps; phases by model: "

@@ -129,6 +129,7 @@ notebooks:                             # literate notebooks, executed and render
     05_rebound_criteria: {title: "Rebound criteria and the experiments (§6, figures 16-18): h_e, h_g, the glass criterion, the doublet", figures: 3}
     06_speed_accuracy: {title: "Speed against accuracy: the work-precision and stability charts, read for a user choosing a method", figures: 2}
     08_dem: {title: "For discrete-element modellers: where the sequential and soft-sphere models fail, and a wet-restitution table", figures: 1}
+    09_chains: {title: "Chains of N spheres (the project's study): the wet Newton's cradle, a striker of another size, a sphere against a wall", figures: 3}
     07_paper_check: {title: "The paper check: every quoted number against the converged one and the paper's RK2, with the evidence", figures: 1}
 
 methods:                               # the speed-against-accuracy and stability studies
@@ -149,3 +150,26 @@ pairwise_models:
   n_y: 8                               # grid points in the map's other parameter
   stiffness: [1.0e+3, 1.0e+4, 1.0e+5, 1.0e+6, 1.0e+7]   # the soft model's convergence study
   caption: "Pairwise models against the exact one. Top rows: each model's outcome on a 16 x 8 grid of the scenes of figures 8, 14, 15 (cells), the exact bisected boundaries (black), wrong outcomes crossed. Bottom: e12, e23 errors along St (figure 14's scene, d23 = 0); wall time per collision of each model, same run; the soft model's e12 against (5.11) as its contact stiffness grows."
+
+# The project's chain studies (stokescradle.chains; figures/{cradle,striker,wall}.{csv,pdf})
+chains:
+  cradle:
+    N: [2, 7]                          # chains of 2 to 7 equal spheres, films touching
+    St: {start: 1.0, stop: 1.0e+4, num: 33, scale: log}
+    h_min: 0.05
+    e_dry: 0.9
+    xtol: 1.0e-4                       # relative, the bisection of each change of partition
+    caption: "The wet Newton's cradle: N equal spheres in a line, each solid gap one film thickness, sphere 1 striking. Top: the final partition (agglomerates joined, e.g. 123|4|56|7) against the first pair's St, boundaries bisected to 1e-4; colour the number of agglomerates (N: every sphere apart, FS). Bottom: the last sphere's final speed; arrows at the right edge, the dry cradle of the same chain (St -> inf, hard collisions at h_min with e_dry), which the wet chain approaches as St grows."
+  striker:
+    St: {start: 2.0, stop: 20.0, num: 19}
+    ratio: {start: 0.5, stop: 2.0, num: 13}   # striker radius over target radius (one density)
+    h_min: 0.05
+    e_dry: 0.9
+    xtol: 1.0e-4
+    y_levels: 3
+    caption: "A striker of radius R1 against two equal target spheres (radius R2, one density, films touching, h_min = 0.05, e_dry = 0.9): the simultaneous-collision outcome over the striker pair's St (its reduced mass and radius) and the radius ratio, boundaries bisected in St to 1e-4 (ticks), labels as in figures 8, 14, 15; at R1/R2 = 1 the line is figure 5's scene at e_dry = 0.9."
+  wall:
+    St: {start: 1.0, stop: 1000.0, num: 40, scale: log}
+    e_dry: [1.0, 0.9, 0.5]
+    h_min: 0.05
+    caption: "A sphere against a plane wall (the chain's second member of infinite radius and mass): e_wet simulated (circles) on the two-sphere closed form (5.11) with the pair's St built from the sphere's own mass and radius (lines). Bottom: their difference, at round-off."

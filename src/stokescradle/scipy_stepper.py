@@ -88,11 +88,9 @@ def phase_for(method):
 
 
 def _rhs(R, out, t, y):
-    """The reduced system's right-hand side for scipy.  A trial step that takes a gap through
-    zero gives nan, on which scipy's step-size loop never ends: a huge finite derivative instead
-    makes it reject the step and shrink, as the compiled stepper does."""
+    """The reduced system's right-hand side for scipy (a copy: scipy keeps the arrays it gets)."""
     coupled.rhs(R, np.ascontiguousarray(y), out)
-    return np.nan_to_num(out, nan=1e300, posinf=1e300, neginf=-1e300)
+    return out.copy()
 
 
 def _phase(method, S, C, K, N, kin, lim, out, tr, n_tr, steps, nfev, W):

@@ -39,7 +39,7 @@ import numpy as np
 from IPython.display import Markdown
 
 from stokescradle import PRESETS, simulate
-from stokescradle.lubrication import energy, film_integral, force_factor, invariants
+from stokescradle.system.lubrication import energy, film_integral, force_factor, invariants
 from stokescradle.plotting import Drawing
 
 h = np.linspace(0.01, 2.2, 600)

@@ -69,7 +69,7 @@ draw(df, cfg)
 # larger, so the approach also costs more.
 
 # %%
-from stokescradle.lubrication import film_integral
+from stokescradle.system.lubrication import film_integral
 
 Markdown("Momentum an isolated pair needs to climb out of its film from $\\hat h_{min} = 0.05$: "
          f"$-\\Phi = {-film_integral(0.05, 1.0):.3f}$ for $\\hat h^f = 1$, "

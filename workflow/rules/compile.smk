@@ -3,11 +3,13 @@
 rule compile:
     input:
         script="workflow/scripts/compile.py",
-        package=package_sources("outcome", "rk2"),
+        package=package_sources("runner", "rk2"),
     output:
         "figures/logs/compiled.txt",
     log:
         "figures/logs/compile.log",
+    message:
+        "Compiling the solver into numba's cache (once per change of its sources; about 40 s)"
     threads: 1
     resources:
         runtime=10,

@@ -5,7 +5,7 @@ description: >
   naming the key instead of silently turning a feature off.
 type: object
 additionalProperties: false
-required: [solver, paper_method, paper_check, paper_method_scan, notebooks, methods, figures, pairwise_models]
+required: [solver, paper_method, paper_check, paper_method_scan, notebooks, methods, figures, pairwise_models, chains]
 definitions:
   range:
     type: object
@@ -186,6 +186,43 @@ properties:
       n_y: {type: integer, minimum: 2, maximum: 200}
       stiffness: {type: array, minItems: 2, items: {type: number, minimum: 10}}
       caption: {$ref: "#/definitions/caption"}
+  chains:
+    type: object
+    additionalProperties: false
+    required: [cradle, striker, wall]
+    properties:
+      cradle:
+        type: object
+        additionalProperties: false
+        required: [N, St, h_min, e_dry, xtol, caption]
+        properties:
+          N: {type: array, minItems: 2, maxItems: 2, items: {type: integer, minimum: 2, maximum: 20}}
+          St: {$ref: "#/definitions/range"}
+          h_min: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+          e_dry: {type: number, exclusiveMinimum: 0, maximum: 1}
+          xtol: {type: number, minimum: 1.0e-12, maximum: 0.1}
+          caption: {$ref: "#/definitions/caption"}
+      striker:
+        type: object
+        additionalProperties: false
+        required: [St, ratio, h_min, e_dry, xtol, caption]
+        properties:
+          St: {$ref: "#/definitions/range"}
+          ratio: {$ref: "#/definitions/range"}
+          h_min: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+          e_dry: {type: number, exclusiveMinimum: 0, maximum: 1}
+          xtol: {type: number, minimum: 1.0e-12, maximum: 0.1}
+          y_levels: {type: integer, minimum: 0, maximum: 10}
+          caption: {$ref: "#/definitions/caption"}
+      wall:
+        type: object
+        additionalProperties: false
+        required: [St, e_dry, h_min, caption]
+        properties:
+          St: {$ref: "#/definitions/range"}
+          e_dry: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0, maximum: 1}}
+          h_min: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+          caption: {$ref: "#/definitions/caption"}
   figures:
     type: object
     propertyNames: {pattern: "^fig(0[3-9]|1[0-8])$"}

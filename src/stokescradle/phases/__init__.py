@@ -7,6 +7,6 @@
   invariants, integrated by Dormand-Prince 5(4) with located events (also used, for comparison,
   to integrate the 1-D phases when ``pairs="integrate"``).
 
-Each phase starts from a :class:`stokescradle.kinematics.Kin` and returns an
-:class:`stokescradle.kinematics.End`: the state at its first event, a certain end, or a limit.
+Each phase starts from a :class:`stokescradle.state.State` and returns an
+:class:`stokescradle.state.End`: the state at its first event, a certain end, or a limit.
 """
