@@ -44,7 +44,11 @@ rule all:
         "figures/pairwise_models.csv",
         "figures/pairwise_models.pdf",
         "figures/paper_method_scan.csv",
-        expand("figures/{study}.{ext}", study=["cradle", "striker", "wall"], ext=["csv", "json", "pdf"]),
+        expand(
+            "figures/{study}.{ext}",
+            study=["cradle", "striker", "wall"],
+            ext=["csv", "json", "pdf"],
+        ),
         expand(
             "figures/{study}.{ext}",
             study=["work_precision", "stability"],

@@ -14,8 +14,9 @@ LAYERS = [
     ("solvers", {"integrate", "phases", "machine"}),
     ("API", {"runner", "outcome", "batch", "rk2", "scipy_stepper", "sequential", "soft", "models"}),
     ("sweeps", {"sweep"}),
-    ("tables", {"scenes", "figures", "closed_tables", "check", "checktable", "precision", "compare", "dem_table", "scores"}),
-    ("plots", {"plotting"}),
+    ("tables", {"scenes", "figures", "closed_tables", "check", "checktable", "precision", "compare", "dem_table", "scores",
+                "chains"}),
+    ("plots", {"plotting", "plot_chains"}),
     ("outputs", {"build", "docblocks", "render", "cli", "__main__"}),
 ]
 LEVEL = {m: i for i, (_, mods) in enumerate(LAYERS) for m in mods}

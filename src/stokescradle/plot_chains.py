@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .plotting import _colors, _finish, _new, outcome_map
+from .plotting import colors, finish, new_figure, outcome_map
 
 
 def _segments(d):
@@ -20,9 +20,9 @@ def cradle(df, cfg, caption=None):
     """Top: the final partition of each chain against St (colour: number of agglomerates; text:
     the partition where there is room).  Bottom: the last sphere's final speed against St, with the
     dry cradle's (St -> inf) at the right edge."""
-    fig, (top, bot) = _new((7.2, 6.4), caption, nrows=2, sharex=True, gridspec_kw=dict(height_ratios=(1.1, 1)))
+    fig, (top, bot) = new_figure((7.2, 6.4), caption, nrows=2, sharex=True, gridspec_kw=dict(height_ratios=(1.1, 1)))
     Ns = sorted(df["N"].unique())
-    colors = _colors(max(Ns))
+    palette = colors(max(Ns))
     wet = df[df["kind"] != "dry"]
     lo, hi = wet["St"].min(), wet["St"].max()
     for N in Ns:
@@ -30,16 +30,16 @@ def cradle(df, cfg, caption=None):
         for a, b, out in _segments(d):
             g = d.loc[d["outcome"] == out, "groups"].iloc[0]
             ok = out != "undetermined"
-            top.fill_between([a, b], N - 0.4, N + 0.4, color=colors[int(g) - 1] if ok else "#e41a1c", lw=0)
+            top.fill_between([a, b], N - 0.4, N + 0.4, color=palette[int(g) - 1] if ok else "#e41a1c", lw=0)
             if np.log10(b / a) > 0.28 * len(out) / 6:
                 top.text(np.sqrt(a * b), N, out, ha="center", va="center", fontsize=6.5,
                          color="white" if ok and g <= max(Ns) / 2 else "black")
         last = f"u{N}"
-        bot.plot(d["St"], d[last], color=colors[N - 1], lw=1.4, label=f"N = {N}")
+        bot.plot(d["St"], d[last], color=palette[N - 1], lw=1.4, label=f"N = {N}")
         dry = df[(df["N"] == N) & (df["kind"] == "dry")][last].iloc[0]
-        bot.plot([hi], [dry], marker="<", color=colors[N - 1], ms=7, clip_on=False)
+        bot.plot([hi], [dry], marker="<", color=palette[N - 1], ms=7, clip_on=False)
     for g in range(1, max(Ns) + 1):
-        top.fill_between([], [], color=colors[g - 1], label=str(g))
+        top.fill_between([], [], color=palette[g - 1], label=str(g))
     top.fill_between([], [], color="#e41a1c", label="undetermined")
     top.legend(title="agglomerates", title_fontsize=7.5, fontsize=7.5, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     top.set(xscale="log", xlim=(lo, hi), ylim=(min(Ns) - 0.6, max(Ns) + 0.6), yticks=Ns,
@@ -49,7 +49,7 @@ def cradle(df, cfg, caption=None):
     bot.set(xlabel=r"$St$ (first pair)", ylabel=r"final speed of sphere $N$, $u_N / V$", ylim=(0, 1))
     bot.plot([], [], "<", color="k", label=r"dry cradle ($St \to \infty$)")
     bot.legend(fontsize=7.5, loc="upper left", bbox_to_anchor=(1.01, 1.0))
-    return _finish(fig, caption)
+    return finish(fig, caption)
 
 
 def striker(df, cfg, caption=None):
@@ -60,13 +60,13 @@ def striker(df, cfg, caption=None):
     ax.set_xlabel(r"$St$ of the striker's pair (reduced mass and radius)")
     ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), framealpha=0.9, edgecolor="k")
     fig.set_size_inches(7.6, 4.6)
-    return _finish(fig, caption)
+    return finish(fig, caption)
 
 
 def wall(df, cfg, caption=None):
     """e_wet against St (simulated points on the closed form (5.11)) and the difference."""
-    fig, (ax, err) = _new((7.0, 5.8), caption, nrows=2, sharex=True, gridspec_kw=dict(height_ratios=(1.6, 1)))
-    for k, (c, (e_dry, d)) in enumerate(zip(_colors(df["e_dry"].nunique()), df.groupby("e_dry", sort=False))):
+    fig, (ax, err) = new_figure((7.0, 5.8), caption, nrows=2, sharex=True, gridspec_kw=dict(height_ratios=(1.6, 1)))
+    for k, (c, (e_dry, d)) in enumerate(zip(colors(df["e_dry"].nunique()), df.groupby("e_dry", sort=False))):
         ax.plot(d["St"], d["e_closed"], color=c, lw=1.2, label=rf"(5.11), $e_{{dry}} = {e_dry:g}$")
         ax.plot(d["St"], d["e_sim"], "o", ms=3.2, mfc="none", color=c,
                 label="simulated, sphere and wall" if k == len(set(df["e_dry"])) - 1 else None)
@@ -77,7 +77,7 @@ def wall(df, cfg, caption=None):
     err.set(yscale="log", xlabel=r"$St = m v / (6 \pi \mu a^2)$, the sphere's own $m$, $a$",
             ylabel=r"$|e_{sim} - e_{(5.11)}|$", ylim=(1e-17, 1e-8))
     err.text(0.01, 0.9, "points at 1e-17: equal to the last bit", transform=err.transAxes, fontsize=7)
-    return _finish(fig, caption)
+    return finish(fig, caption)
 
 
 PLOTS = {"cradle": cradle, "striker": striker, "wall": wall}

@@ -34,26 +34,26 @@ class Drawing(Figure):
         return buf.getvalue()
 
 
-def _new(figsize, caption, **kw):
+def new_figure(figsize, caption, **kw):
     fig = Drawing(figsize=figsize)
     if caption:
         fig.text(0.01, 0.005, caption, fontsize=7, ha="left", va="bottom", wrap=True)
     return fig, fig.subplots(**kw)
 
 
-def _finish(fig, caption):
+def finish(fig, caption):
     fig.tight_layout(rect=(0, 0.05 if caption else 0, 1, 1))
     return fig
 
 
-def _colors(n):
+def colors(n):
     return matplotlib.colormaps["viridis"](np.linspace(0.0, 0.85, max(n, 1)))
 
 
 def gaptime(df, cfg, caption=None):
-    fig, ax = _new((6.4, 4.4), caption)
+    fig, ax = new_figure((6.4, 4.4), caption)
     sts = list(dict.fromkeys(df["St"]))
-    for c, St in zip(_colors(len(sts)), sts):
+    for c, St in zip(colors(len(sts)), sts):
         d = df[df["St"] == St]
         out = d["outcome"].iloc[0]
         ax.plot(d["t"], d["h12"], color=c, lw=1.4, label=rf"$St={St:g}$ ({out}): $\hat h_{{12}}$")
@@ -64,19 +64,19 @@ def gaptime(df, cfg, caption=None):
         ax.axhline(hf23, color="0.4", lw=0.8, ls="-.", label=rf"2-3 film edge $\hat h_{{23}}^f={hf23:g}$")
     ax.set(xlabel=r"$\hat t$", ylabel=r"$\hat h_{12}$, $\hat h_{23}$", xlim=(0, cfg["t_max"]), ylim=(0, None))
     ax.legend(fontsize=7, ncol=2, loc="upper left")
-    return _finish(fig, caption)
+    return finish(fig, caption)
 
 
 def restitution(df, cfg, caption=None):
     """e12 and e23 against St per curve; a quantity that is zero on every curve is drawn once and
     said so in the legend, rather than as coinciding lines hidden under each other."""
-    fig, ax = _new((6.4, 4.4), caption)
+    fig, ax = new_figure((6.4, 4.4), caption)
     curves = list(dict.fromkeys(df["curve"]))
     for col, ls in (("e12", "-"), ("e23", "--")):
         if len(curves) > 1 and not df[col].any():
             ax.plot(df["St"][df["curve"] == curves[0]], np.zeros((df["curve"] == curves[0]).sum()), color="0.3",
                     lw=1.5, ls=ls, label=rf"$e_{{{col[1:]}}} = 0$ on every curve")
-    for c, name in zip(_colors(len(curves)), curves):
+    for c, name in zip(colors(len(curves)), curves):
         d = df[df["curve"] == name]
         tag = "" if len(curves) == 1 else f" ({name})"
         for col, ls in (("e12", "-"), ("e23", "--")):
@@ -92,7 +92,7 @@ def restitution(df, cfg, caption=None):
     if cfg.get("experiments_note"):
         ax.plot([], [], " ", label="experimental points: not in the paper's text")
     ax.legend(fontsize=7, loc="upper left")
-    return _finish(fig, caption)
+    return finish(fig, caption)
 
 
 def _runs(lines):
@@ -149,7 +149,7 @@ def _boundaries(ax, lines, runs, color, lw=1.0, ticks=True):
 def outcome_map(df, cfg, caption=None):
     y = cfg["y"]["name"]
     lines = [(yv, g.sort_values("St_lo")) for yv, g in df.groupby(y)]
-    fig, ax = _new((6.4, 4.6), caption)
+    fig, ax = new_figure((6.4, 4.6), caption)
     polys, runs = _map_regions(lines)
     # one compound path per outcome, every piece counter-clockwise: abutting pieces of one path are
     # then filled (and hatched) as one region, so no antialiasing seam shows where they meet
@@ -162,21 +162,21 @@ def outcome_map(df, cfg, caption=None):
     ax.set(xlabel=r"$St$", ylabel=SYMBOL.get(y, y), xlim=(df["St_lo"].min(), df["St_hi"].max()),
            ylim=(lines[0][0], lines[-1][0]))
     ax.legend(fontsize=8, loc="upper right", framealpha=0.9, edgecolor="k")
-    return _finish(fig, caption)
+    return finish(fig, caption)
 
 
 def _pair_family(df, key, keylabel, solid, dashed, caption, **axes):
     """Closed-form curves against St/St_s: per value of ``key`` a solid and a dashed curve
     (columns and legend labels given as (column, label) pairs)."""
-    fig, ax = _new((6.4, 4.4), caption)
+    fig, ax = new_figure((6.4, 4.4), caption)
     vals = list(dict.fromkeys(df[key]))
-    for c, v in zip(_colors(len(vals)), vals):
+    for c, v in zip(colors(len(vals)), vals):
         d = df[df[key] == v]
         for (col, lab), ls in ((solid, "-"), (dashed, "--")):
             ax.plot(d["St_over_St_s"], d[col], color=c, lw=1.4, ls=ls, label=rf"{lab}, {keylabel}$={v:g}$")
     ax.set(xlabel=r"$St/St_s$", **axes)
     ax.legend(fontsize=7, ncol=2)
-    return _finish(fig, caption)
+    return finish(fig, caption)
 
 
 def closed_times(df, cfg, caption=None):
@@ -195,9 +195,9 @@ def closed_regimes(df, cfg, caption=None):
 
 
 def glass(df, cfg, caption=None):
-    fig, ax = _new((6.4, 4.4), caption)
+    fig, ax = new_figure((6.4, 4.4), caption)
     names = list(dict.fromkeys(df["preset"]))
-    for c, name in zip(_colors(len(names)), names):
+    for c, name in zip(colors(len(names)), names):
         d = df[df["preset"] == name]
         ax.plot(d["St"], d["e12_glass"], color=c, lw=1.5,
                 label=rf"{name}: $h_{{min}}=h_g$ (6.4), $St_s={d['St_s'].iloc[0]:.2f}$")
@@ -205,7 +205,7 @@ def glass(df, cfg, caption=None):
     ax.plot([], [], " ", label="experimental points: not in the paper's text")
     ax.set(xlabel=r"$St$", ylabel=r"$e$", ylim=(0, 1))
     ax.legend(fontsize=7, loc="lower right")
-    return _finish(fig, caption)
+    return finish(fig, caption)
 
 
 def draw(df, cfg, caption=None):
@@ -225,10 +225,10 @@ def work_precision(df, caption=None):
     scenes = list(dict.fromkeys(df["scene"]))
     ncols = min(3, len(scenes))
     nrows = -(-len(scenes) // ncols)
-    fig, axes = _new((3.4 * ncols, 3.0 * nrows + 0.6), caption, nrows=nrows, ncols=ncols, squeeze=False)
+    fig, axes = new_figure((3.4 * ncols, 3.0 * nrows + 0.6), caption, nrows=nrows, ncols=ncols, squeeze=False)
     axes = axes.ravel()
     methods = list(dict.fromkeys(df["method"]))
-    colors = dict(zip(methods, matplotlib.colormaps["tab10"](np.arange(len(methods)))))
+    palette = dict(zip(methods, matplotlib.colormaps["tab10"](np.arange(len(methods)))))
     for ax, sc in zip(axes, scenes):
         d = df[df["scene"] == sc]
         for m in methods:
@@ -236,7 +236,7 @@ def work_precision(df, caption=None):
             # a run that produced no e (the method failed) is drawn at 100 % error, ringed
             failed = g["err_e12"].isna() | (g["err_e23"].isna() & d["err_e23"].notna().any())
             err = g[["err_e12", "err_e23"]].max(axis=1).where(~failed, 1.0).clip(lower=1e-16)
-            ax.loglog(err, g["wall"], marker=MARK.get(m, "o"), color=colors[m], ms=4, lw=1, label=m)
+            ax.loglog(err, g["wall"], marker=MARK.get(m, "o"), color=palette[m], ms=4, lw=1, label=m)
             bad = failed | ~g["outcome_right"].astype(bool)
             ax.loglog(err[bad], g["wall"][bad], "o", mfc="none", mec="r", ms=9)
         ax.set(title=sc, xlabel="relative error of e12, e23", ylabel="wall time per trajectory (s)")
@@ -248,7 +248,7 @@ def work_precision(df, caption=None):
         axes[-1].legend(*handles, fontsize=8, loc="center", frameon=False)
     else:
         fig.legend(*handles, fontsize=7, loc="upper center", ncol=5, frameon=False)
-    return _finish(fig, caption)
+    return finish(fig, caption)
 
 
 KINDS = {"misclassified": "wrong outcome", "missed_contact": "steps through h_min",
@@ -277,7 +277,7 @@ def stability(df, caption=None):
     grids = list(dict.fromkeys(df["grid"]))
     kinds = [k for k in KINDS if (df[k] > 0).any()]
     never = [KINDS[k] for k in KINDS if k not in kinds]
-    fig, axes = _new((3.2 + 3.0 * len(grids), 4.2), caption, ncols=len(grids), squeeze=False, sharey=True)
+    fig, axes = new_figure((3.2 + 3.0 * len(grids), 4.2), caption, ncols=len(grids), squeeze=False, sharey=True)
     for ax, gname in zip(axes[0], grids):
         d = df[df["grid"] == gname]
         mat, labels, steps = _failure_matrix(d, kinds)
@@ -325,7 +325,7 @@ def pairwise_models(df, exact_maps, y_names, caption=None):
     boundaries in black, wrong points crossed), e12 and e23 errors along St, the cost per
     collision, and the soft model's convergence with stiffness."""
     scenes = list(exact_maps)
-    fig, axes = _new((4.0 * len(scenes), 11.0), caption, nrows=3, ncols=len(scenes), squeeze=False)
+    fig, axes = new_figure((4.0 * len(scenes), 11.0), caption, nrows=3, ncols=len(scenes), squeeze=False)
     m = df[df["panel"] == "map"]
     score = wrong_fraction(df).set_index(["scene", "model"])
     for j, sc in enumerate(scenes):
@@ -344,7 +344,7 @@ def pairwise_models(df, exact_maps, y_names, caption=None):
     _errors_panel(axes[2, 0], df[df["panel"] == "errors"])
     _cost_panel(axes[2, 1], df[df["panel"] == "cost"])
     _convergence_panel(axes[2, 2], df[df["panel"] == "convergence"])
-    return _finish(fig, caption)
+    return finish(fig, caption)
 
 
 def _errors_panel(ax, e):

@@ -8,11 +8,11 @@ rule compile:
         "figures/logs/compiled.txt",
     log:
         "figures/logs/compile.log",
-    message:
-        "Compiling the solver into numba's cache (once per change of its sources; about 40 s)"
     threads: 1
     resources:
         runtime=10,
         mem_mb=2000,
+    message:
+        "Compiling the solver into numba's cache (once per change of its sources; about 40 s)"
     script:
         "../scripts/compile.py"

@@ -13,7 +13,11 @@ rule notebook:
         studies=expand("figures/{study}.csv", study=("work_precision", "stability")),
         check="figures/paper_check.csv",
         beyond="figures/pairwise_models.csv",
-        chains=expand("figures/{study}.{ext}", study=("cradle", "striker", "wall"), ext=("csv", "json")),
+        chains=expand(
+            "figures/{study}.{ext}",
+            study=("cradle", "striker", "wall"),
+            ext=("csv", "json"),
+        ),
     output:
         report(
             "figures/notebooks/{name}.html",
