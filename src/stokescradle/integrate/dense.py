@@ -1,5 +1,5 @@
 """The quartic interpolant of a Dormand-Prince step (scipy's ``RkDenseOutput``): Q = K^T P."""
-from ..jit import jit
+from ..jit import inline, jit
 from .tableau import P
 
 
@@ -14,7 +14,7 @@ def coefficients(K, Q):
         Q[i, 0], Q[i, 1], Q[i, 2], Q[i, 3] = a0, a1, a2, a3
 
 
-@jit
+@inline
 def evaluate(y0, h, Q, s, out):
     """y(t0 + s h) on the step's interpolant, 0 <= s <= 1, into ``out``."""
     s2 = s * s

@@ -10,7 +10,7 @@ the same problem to round-off.
 """
 import math
 
-from ..jit import jit
+from ..jit import inline, jit
 from .tableau import A, B, E, ERROR_EXPONENT, MAX_FACTOR, MIN_FACTOR, SAFETY
 
 #: the rows of A zero-padded to six, and B, as one tuple of rows: stage r combines rows 0..r-1
@@ -25,7 +25,7 @@ def finite(y):
     return True
 
 
-@jit
+@inline
 def _combine(y, h, a, K, r, out):
     """out = y + h (a_0 K_0 + ... + a_{r-1} K_{r-1})."""
     for i in range(y.size):

@@ -25,7 +25,7 @@ component), so that locating an event allocates nothing.
 """
 import numpy as np
 
-from ..jit import jit
+from ..jit import inline, jit
 from .dense import evaluate
 from .roots import EPS, brentq_for
 
@@ -39,17 +39,17 @@ def scratch(n_events, m):
     return np.empty((5, max(n_events, m)))
 
 
-@jit
+@inline
 def _sign(x):
     return 1.0 if x > 0.0 else (-1.0 if x < 0.0 else 0.0)
 
 
-@jit
+@inline
 def _direction(code):
     return code % 10 - 2
 
 
-@jit
+@inline
 def noise(y, code, atol, rtol):
     """The resolution of an affine event's value, the integrator's error scale of its component
     (atol + rtol |y_i|, at least 4 ulp): a value within it has no sign, so that a state resting on
@@ -60,12 +60,12 @@ def noise(y, code, atol, rtol):
     return max(atol + rtol * abs(y[i]), 4.0 * EPS * abs(y[i])) if i >= 0 else 0.0
 
 
-@jit
+@inline
 def sign_of(value, noise):
     return 0.0 if abs(value) <= noise else _sign(value)
 
 
-@jit
+@inline
 def _excursion(h, Q, code):
     """The largest change of an affine event's component along the step (inf if not affine)."""
     i = code // 10 - 1
@@ -74,7 +74,7 @@ def _excursion(h, Q, code):
     return abs(h) * (abs(Q[i, 0]) + abs(Q[i, 1]) + abs(Q[i, 2]) + abs(Q[i, 3]))
 
 
-@jit
+@inline
 def crossed(left, right, direction):
     """Whether the signs ``left`` -> ``right`` are a crossing in ``direction``."""
     if direction > 0:
@@ -109,7 +109,7 @@ def _locate_for(on_step):
 def events_for(fun):
     """(start_signs, first_crossing, update_signs) compiled for the event function ``fun``."""
 
-    @jit
+    @inline
     def on_step(args, s):
         evargs, k, y0, h, Q, y = args
         evaluate(y0, h, Q, s, y)

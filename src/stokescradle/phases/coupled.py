@@ -32,7 +32,7 @@ import numpy as np
 
 from ..integrate import dense, dopri
 from ..integrate.events import N_SAMPLES, events_for, scratch
-from ..jit import jit
+from ..jit import inline, jit
 from ..layout import ALPHA, HF, H_MIN, C_E, INV_PG
 from ..state import (CONTACT, FINAL, GLUE, H, INS, LIMIT, RELEASE, SEALED, SEPARATE, ST_MAX_STEPS,
                      ST_STEP_SIZE, ST_T_MAX, TOUCH, V, End, State, copy_into, n_inside)
@@ -61,7 +61,7 @@ def new_work(n):
                 np.zeros(3 * n, np.int64), np.empty(n, np.int64))
 
 
-@jit
+@inline
 def rhs(R, y, out):
     v = R.vec[VEL]
     velocities(R.S, R.C, R.f, R.x0[H], R.x0[V], y, R.vec[U], v)
@@ -69,13 +69,15 @@ def rhs(R, y, out):
         out[p] = -v[p]
 
 
-@jit
+@inline
 def event_value(R, k, y):
     """Event k = 3p + j at gaps y (module docstring; positive before it)."""
     p, j = k // 3, k % 3
     if j == 0:
         return y[p] - R.S.P[HF, p]
-    if j == 1 and not (R.vdep and R.f[INS, p] != 0):
+    if j == 1 and not R.vdep:
+        return y[p] - R.S.P[H_MIN, p]
+    if j == 1 and R.f[INS, p] == 0:
         return y[p] - R.S.P[H_MIN, p]
     v = R.vec[VEL]
     velocities(R.S, R.C, R.f, R.x0[H], R.x0[V], y, R.vec[U], v)

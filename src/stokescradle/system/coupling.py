@@ -27,7 +27,7 @@ from collections import namedtuple
 
 import numpy as np
 
-from ..jit import jit
+from ..jit import inline, jit
 from ..layout import ALPHA, HF
 from ..state import GLUE, H, V
 from .forces import f_jit, phi_jit, phi_step_jit as phi_step
@@ -88,20 +88,23 @@ def couple(S, f, C):
         cf[CR, p] = -WR if ci[NXT, p] >= 0 else 0.0
 
 
-@jit
+@inline
 def film_u(S, p, h):
     """u_p = alpha_p Phi_p(h): the integral of pair p's film force from its film edge."""
     return S.P[ALPHA, p] * phi_jit(h, S.P[HF, p])
 
 
-@jit
-def band(C, u, p):
-    """(A u)_p for an active pair p."""
-    s = C.cf[CD, p] * u[p]
-    if C.ci[PRV, p] >= 0:
-        s += C.cf[CL, p] * u[C.ci[PRV, p]]
-    if C.ci[NXT, p] >= 0:
-        s += C.cf[CR, p] * u[C.ci[NXT, p]]
+@inline
+def band(cf, ci, u, p):
+    """(A u)_p for an active pair p (``cf``, ``ci``: the coupling's arrays, taken out of its
+    record once by the caller: every access of an array in a record costs an atomic reference
+    count in numba, which in the right-hand side was half the run time)."""
+    s = cf[CD, p] * u[p]
+    left, right = ci[PRV, p], ci[NXT, p]
+    if left >= 0:
+        s += cf[CL, p] * u[left]
+    if right >= 0:
+        s += cf[CR, p] * u[right]
     return s
 
 
@@ -118,23 +121,24 @@ def invariants(S, C, kin, u, K):
     h = kin.x[H]
     fill_u(S, h, u)
     for p in range(K.size):
-        K[p] = 0.0 if kin.f[GLUE, p] != 0 else S.St * kin.x[V, p] - band(C, u, p)
+        K[p] = 0.0 if kin.f[GLUE, p] != 0 else S.St * kin.x[V, p] - band(C.cf, C.ci, u, p)
 
 
-@jit
+@inline
 def velocities(S, C, f, h0, v0, h, du, v):
     """v(h) = v0 + A (u(h) - u(h0)) / St into ``v`` (0 for glued pairs; ``f`` the state flags), the
     invariants K = St v0 - A u(h0) of the phase that starts at (h0, v0) written relative to its
     start: v(h0) = v0 exactly, and the difference u(h) - u(h0) is taken without cancellation
     (:func:`stokescradle.system.lubrication.phi_step`), so a state at rest stays at rest to
     round-off.  ``du`` is scratch."""
+    P, cf, ci, St = S.P, C.cf, C.ci, S.St
     for p in range(v.size):
-        du[p] = S.P[ALPHA, p] * phi_step(h0[p], h[p] - h0[p], S.P[HF, p])
+        du[p] = P[ALPHA, p] * phi_step(h0[p], h[p] - h0[p], P[HF, p])
     for p in range(v.size):
-        v[p] = 0.0 if f[GLUE, p] != 0 else v0[p] + band(C, du, p) / S.St
+        v[p] = 0.0 if f[GLUE, p] != 0 else v0[p] + band(cf, ci, du, p) / St
 
 
-@jit
+@inline
 def force(S, p, h, v):
     """The film force of pair p (positive: repulsive), on the first pair's force scale."""
     return S.P[ALPHA, p] * f_jit(h, S.P[HF, p]) * v
