@@ -19,20 +19,32 @@ from .record import MAX_SAMPLES, SAMPLE_DT, put_state
 
 
 @jit
-def next_event(S, kin, res):
-    """(dt, kind, pair, zero) of the first closing pair to reach its entry gap."""
-    best, kind, pair, zero = np.inf, FINAL, -1, 0.0
+def first_entry(S, kin, res, skip_a, skip_b, skip_c):
+    """(dt, pair, zero): the first closing pair, other than the three skipped (-1: none), to reach
+    its entry gap at its constant speed, or (inf, -1, zero); closing speeds of at most ``res``
+    are zero, the largest of them returned as ``zero``."""
+    best, pair, zero = np.inf, -1, 0.0
     for p in range(kin.x.shape[1]):
         v = kin.x[V, p]
-        if kin.f[GLUE, p] != 0 or v <= 0.0:
+        if p == skip_a or p == skip_b or p == skip_c or kin.f[GLUE, p] != 0 or v <= 0.0:
             continue
         if v <= res:
             zero = max(zero, v)
             continue
         dt = max(kin.x[H, p] - entry_gap(S, p), 0.0) / v
         if dt < best:
-            best, kind, pair = dt, (CONTACT if S.P[H_MIN, p] > S.P[HF, p] else TOUCH), p
-    return best, kind, pair, zero
+            best, pair = dt, p
+    return best, pair, zero
+
+
+@jit
+def next_event(S, kin, res):
+    """(dt, kind, pair, zero) of the first closing pair to reach its entry gap."""
+    none = np.int64(-1)
+    best, pair, zero = first_entry(S, kin, res, none, none, none)
+    if pair < 0:
+        return best, FINAL, pair, zero
+    return best, (CONTACT if S.P[H_MIN, pair] > S.P[HF, pair] else TOUCH), pair, zero
 
 
 @jit

@@ -29,6 +29,7 @@ from ..state import (CONTACT, FINAL, GLUE, H, INS, LIMIT, SEPARATE, ST_QUADRATUR
 from ..system.contact import entry_gap
 from ..system.coupling import CD, LAM_L, LAM_R, NXT, PRV
 from ..system.forces import phi_jit as phi
+from .free import first_entry
 from .path import Crit, at_time, entry, excess, fate, line, solve, stay_at_edge, time_to
 from .record import MAX_SAMPLES, SAMPLE_DT, put_state
 
@@ -55,26 +56,6 @@ def sealed(S, C, kin):
     """Whether the moving pair of a 1-D phase is certain to stall (no contact or exit ahead)."""
     q, Sq, L = moving(S, C, kin)
     return fate(crit(S, q), L)[0] == FINAL
-
-
-@jit
-def _far(S, C, kin, q, res):
-    """(dt, pair, zero): the first entry of a pair other than q and its neighbours (free flight
-    at constant speed), or (inf, -1, zero); closing speeds of at most ``res`` are zero."""
-    best, pair, zero = np.inf, -1, 0.0
-    for p in range(kin.x.shape[1]):
-        if p == q or p == C.ci[PRV, q] or p == C.ci[NXT, q] or kin.f[GLUE, p] != 0:
-            continue
-        v = kin.x[V, p]
-        if v <= 0.0:
-            continue
-        if v <= res:
-            zero = max(zero, v)
-            continue
-        dt = max(kin.x[H, p] - entry_gap(S, p), 0.0) / v
-        if dt < best:
-            best, pair = dt, p
-    return best, pair, zero
 
 
 @jit
@@ -153,7 +134,7 @@ def pair_phase(S, C, kin, lim, out, tr, n_tr):
             c_l, zero = 0.0, max(zero, abs(c_l))
         if c_r != 0.0 and abs(c_r) <= lim.res:
             c_r, zero = 0.0, max(zero, abs(c_r))
-    t_far, p_far, zero_far = _far(S, C, kin, q, lim.res)
+    t_far, p_far, zero_far = first_entry(S, kin, lim.res, q, C.ci[PRV, q], C.ci[NXT, q])
     k_h, h_h, T_h = kind, h_end, T_end              # the path as far as the neighbours are searched
     if t_far < T_end:
         k_h, h_h, T_h = LIMIT, at_time(L, t_far, h_end, T_end), t_far

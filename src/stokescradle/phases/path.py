@@ -264,27 +264,33 @@ def _residual(L, alpha, beta, gamma, h, T):
 
 
 @jit
-def _solve_regular(L, alpha, beta, gamma, ha, Ta, Fa, hb, Tb, Fb):
-    """The root of :func:`solve` outside the zone: Newton on T in h, kept inside the bracket by
-    bisection, each new time from the nearest known one (one short quadrature)."""
-    x, Tx, Fx = (ha, Ta, Fa) if abs(Fa) < abs(Fb) else (hb, Tb, Fb)
+def _newton(L, alpha, beta, gamma, a, Ta, Fa, b, Tb, Fb, zone):
+    """The root of :func:`solve` in the bracket [a, b] with known times: Newton on T, kept inside
+    the bracket by bisection, each new time from the nearest known point (one short quadrature).
+    Outside the zone the coordinate is h; in it (``zone``) it is xi, where T is smooth however
+    near p* and T is exact even where h rounds.  Returns (coordinate, T)."""
+    x, Tx, Fx = (a, Ta, Fa) if abs(Fa) < abs(Fb) else (b, Tb, Fb)
     for _ in range(200):
-        dF = alpha * L.sigma * L.S / abs(excess(L, x)) - beta
-        xn = x - Fx / dF if dF != 0.0 else np.nan
-        if not (min(ha, hb) < xn < max(ha, hb)):
-            xn = 0.5 * (ha + hb)
-        base, Tbase = x, Tx
-        if abs(ha - xn) < abs(base - xn):
-            base, Tbase = ha, Ta
-        if abs(hb - xn) < abs(base - xn):
-            base, Tbase = hb, Tb
-        Tn = Tbase + _regular(L, base, xn)
-        Fn = _residual(L, alpha, beta, gamma, xn, Tn)
-        if (Fn < 0.0) == (Fa < 0.0):
-            ha, Ta, Fa = xn, Tn, Fn
+        if zone:
+            dF = -alpha * _zone_rate(L, x) - beta * L.zsgn * math.exp(x)
         else:
-            hb, Tb, Fb = xn, Tn, Fn
-        done = Fn == 0.0 or abs(xn - x) <= XTOL * abs(xn) or abs(hb - ha) <= XTOL * abs(xn)
+            dF = alpha * L.sigma * L.S / abs(excess(L, x)) - beta
+        xn = x - Fx / dF if dF != 0.0 else np.nan
+        if not (min(a, b) < xn < max(a, b)):
+            xn = 0.5 * (a + b)
+        base, Tbase = x, Tx
+        if abs(a - xn) < abs(base - xn):
+            base, Tbase = a, Ta
+        if abs(b - xn) < abs(base - xn):
+            base, Tbase = b, Tb
+        Tn = Tbase + (_zonal(L, base, xn) if zone else _regular(L, base, xn))
+        Fn = _residual(L, alpha, beta, gamma, L.pz + L.zsgn * math.exp(xn) if zone else xn, Tn)
+        if (Fn < 0.0) == (Fa < 0.0):
+            a, Ta, Fa = xn, Tn, Fn
+        else:
+            b, Tb, Fb = xn, Tn, Fn
+        tol = XI_TOL * max(1.0, abs(xn)) if zone else XTOL * abs(xn)
+        done = Fn == 0.0 or abs(xn - x) <= tol or abs(b - a) <= tol
         x, Tx, Fx = xn, Tn, Fn
         if done or Fn != Fn:
             break
@@ -292,33 +298,10 @@ def _solve_regular(L, alpha, beta, gamma, ha, Ta, Fa, hb, Tb, Fb):
 
 
 @jit
-def _solve_zone(L, alpha, beta, gamma, xa, Ta, Fa, xb, Tb, Fb):
-    """The root of :func:`solve` in the zone, in xi (where T is smooth however near p*): Newton,
-    kept inside the bracket by bisection; returns (h, T) with T exact even where h rounds."""
-    x, Tx, Fx = (xa, Ta, Fa) if abs(Fa) < abs(Fb) else (xb, Tb, Fb)
-    for _ in range(200):
-        d = math.exp(x)
-        dF = -alpha * _zone_rate(L, x) - beta * L.zsgn * d
-        xn = x - Fx / dF if dF != 0.0 else np.nan
-        if not (min(xa, xb) < xn < max(xa, xb)):
-            xn = 0.5 * (xa + xb)
-        base, Tbase = x, Tx
-        if abs(xa - xn) < abs(base - xn):
-            base, Tbase = xa, Ta
-        if abs(xb - xn) < abs(base - xn):
-            base, Tbase = xb, Tb
-        Tn = Tbase + _zonal(L, base, xn)
-        Fn = _residual(L, alpha, beta, gamma, L.pz + L.zsgn * math.exp(xn), Tn)
-        if (Fn < 0.0) == (Fa < 0.0):
-            xa, Ta, Fa = xn, Tn, Fn
-        else:
-            xb, Tb, Fb = xn, Tn, Fn
-        tol = XI_TOL * max(1.0, abs(xn))
-        done = Fn == 0.0 or abs(xn - x) <= tol or abs(xb - xa) <= tol
-        x, Tx, Fx = xn, Tn, Fn
-        if done or Fn != Fn:
-            break
-    return L.pz + L.zsgn * math.exp(x), Tx
+def _in_zone_root(L, alpha, beta, gamma, xa, Ta, Fa, xb, Tb, Fb):
+    """(h, T) of the root in the zone, found in xi."""
+    x, T = _newton(L, alpha, beta, gamma, xa, Ta, Fa, xb, Tb, Fb, np.bool_(True))
+    return L.pz + L.zsgn * math.exp(x), T
 
 
 @jit
@@ -346,11 +329,11 @@ def solve(L, alpha, beta, gamma, ha, Ta, hb, Tb):
         if za or zb:
             xa = _xi(L, ha) if za else L.xi_zone
             xb = _xi(L, hb) if zb else L.xi_zone
-            return _solve_zone(L, alpha, beta, gamma, xa, Ta, Fa, xb, Tb, Fb)
-        return _solve_regular(L, alpha, beta, gamma, ha, Ta, Fa, hb, Tb, Fb)
+            return _in_zone_root(L, alpha, beta, gamma, xa, Ta, Fa, xb, Tb, Fb)
+        return _newton(L, alpha, beta, gamma, ha, Ta, Fa, hb, Tb, Fb, np.bool_(False))
     if za:
-        return _solve_zone(L, alpha, beta, gamma, _xi(L, ha), Ta, Fa, _xi(L, hb), Tb, Fb)
-    return _solve_regular(L, alpha, beta, gamma, ha, Ta, Fa, hb, Tb, Fb)
+        return _in_zone_root(L, alpha, beta, gamma, _xi(L, ha), Ta, Fa, _xi(L, hb), Tb, Fb)
+    return _newton(L, alpha, beta, gamma, ha, Ta, Fa, hb, Tb, Fb, np.bool_(False))
 
 
 @jit
