@@ -18,9 +18,8 @@ import pandas as pd
 
 from . import runner
 from .params import Chain, Settings, check_collisions
-from .result import label, pair_names, partition, sphere_velocities
-from .state import ST_CERTIFIED, STATUS
-from .machine import ZERO_RULES
+from .result import pair_names, partition, sphere_velocities
+from .state import ST_CERTIFIED
 from .validate import choice, count, flag
 
 INPUTS = ("St", "h_min", "Pg", "c_e", "e_dry", "hf23", "d23", "h23_0", "doublet")
@@ -40,23 +39,9 @@ def three_spheres(cols: dict, h23_0: np.ndarray) -> dict:
                 e_dry=pair(cols["e_dry"], cols["e_dry"]), glued=pair(zero, cols["doublet"]))
 
 
-def summaries(out: dict) -> dict:
-    """The per-point columns of a run's outputs: outcome, e per pair, e_s per pair, contacts, t_end,
-    zero rule, reason, and the work (integrator steps, right-hand-side evaluations)."""
-    certified = out["status"] == ST_CERTIFIED
-    sep = out["ins"] == 0.0
-    e = np.where(certified[:, None], np.where(sep, np.abs(out["v"]), 0.0), np.nan)
-    outcome = np.array([label(c, row, bool(f)) for c, row, f in zip(certified, sep, out["full_sep"])],
-                       dtype=object)
-    return dict(outcome=outcome, e=e, e_s=out["e_s"], n_contacts=out["n_contacts"].astype(np.int64),
-                t_end=out["t_end"], zero=np.array(ZERO_RULES, dtype=object)[out["zero"].astype(int)],
-                reason=np.array(STATUS, dtype=object)[out["status"].astype(int)],
-                nfev=out["nfev"].astype(np.int64), steps=out["steps"].astype(np.int64))
-
-
 def run_many(cols: dict, h23_0: np.ndarray, s: Settings) -> dict:
     """The summaries of the validated three-sphere collisions ``cols`` (arrays, :func:`columns`)."""
-    r = summaries(runner.run(runner.pack(three_spheres(cols, h23_0)), s))
+    r = runner.summaries(runner.run(runner.pack(three_spheres(cols, h23_0)), s))
     e, e_s = r.pop("e"), r.pop("e_s")
     return dict(r, e12=e[:, 0], e23=e[:, 1], e12_s=e_s[:, 0])
 
@@ -181,7 +166,7 @@ def simulate_chains(St, *, radii=None, masses=None, films=None, gaps=None, veloc
     if not chains:
         return chain_frame([], [], [], [], [], [], [], [], [], [])
     out = runner.run(runner.pack(runner.chain_arrays(chains)), s)
-    r = summaries(out)
+    r = runner.summaries(out)
     certified = out["status"] == ST_CERTIFIED
     parts = [partition(row == 0.0) if ok else () for row, ok in zip(out["ins"], certified)]
     vel = [sphere_velocities(v, c.masses, c.velocities) if ok else np.full(c.N, np.nan)

@@ -27,7 +27,8 @@ from .scenes import grid
 from .sweep import bisect, outcome_map
 
 
-def _cradle_many(N, kw):
+def _cradle_many(N):
+    """simulate_chains for cradles of N spheres (the batch of :func:`stokescradle.sweep.bisect`)."""
     def many(St, sub):
         return simulate_chains(np.asarray(St, float), N=N, **sub)
     return many
@@ -58,7 +59,7 @@ def cradle(cfg, solver):
     rows = []
     kw = dict(h_min=cfg["h_min"], e_dry=cfg["e_dry"], **solver)
     for N in range(cfg["N"][0], cfg["N"][1] + 1):
-        many = _cradle_many(N, kw)
+        many = _cradle_many(N)
         pts = many(grid(cfg["St"]), kw)
         pts["kind"] = "grid"
         lab = pts["outcome"].to_numpy()

@@ -15,8 +15,8 @@ import numpy as np
 
 from . import machine, runner
 from .params import Chain, Collision, Settings
-from .result import Result, label, pair_names, partition, sphere_velocities
-from .state import KINDS, STATUS, ST_CERTIFIED
+from .result import Result, pair_names, partition, sphere_velocities
+from .state import KINDS, ST_CERTIFIED
 from .validate import check, choice, finite, flag
 
 MODELS = ("exact", "sequential", "soft")
@@ -24,21 +24,20 @@ MODELS = ("exact", "sequential", "soft")
 
 def result(chain: Chain, s: Settings, out: dict, ev, tr, ph, params=None) -> Result:
     """The :class:`Result` of one run's outputs (row 0 of ``out``) and logs."""
+    r = runner.summaries(out)
     certified = out["status"][0] == ST_CERTIFIED
     n = chain.N - 1
-    sep = out["ins"][0] == 0.0
-    v = out["v"][0]
-    e = tuple(float(abs(v[p])) if sep[p] and certified else (0.0 if certified else math.nan) for p in range(n))
     names = pair_names(chain.N)
-    vel = sphere_velocities(v, chain.masses, chain.velocities) if certified else np.full(chain.N, np.nan)
-    return Result(outcome=label(certified, sep, bool(out["full_sep"][0])), partition=partition(sep),
-                  e=e, e_s=tuple(float(x) for x in out["e_s"][0]), velocities=tuple(float(x) for x in vel),
+    vel = sphere_velocities(out["v"][0], chain.masses, chain.velocities) if certified else np.full(chain.N, np.nan)
+    return Result(outcome=r["outcome"][0], partition=partition(out["ins"][0] == 0.0),
+                  e=tuple(float(x) for x in r["e"][0]), e_s=tuple(float(x) for x in r["e_s"][0]),
+                  velocities=tuple(float(x) for x in vel),
                   events=tuple((float(t), names[int(p)], KINDS[int(k)]) for t, p, k in ev),
                   phases=tuple((float(t), machine.PHASE_KINDS[int(k)], machine.MODELS[int(m)]) for t, k, m in ph),
                   t=tr[:, 0].copy(), h=tr[:, 1:1 + n].copy(), v=tr[:, 1 + n:].copy(),
-                  t_end=float(out["t_end"][0]), n_contacts=int(out["n_contacts"][0]), nfev=int(out["nfev"][0]),
-                  steps=int(out["steps"][0]), zero=machine.ZERO_RULES[int(out["zero"][0])],
-                  reason=STATUS[int(out["status"][0])], params=chain if params is None else params, settings=s)
+                  t_end=float(r["t_end"][0]), n_contacts=int(r["n_contacts"][0]), nfev=int(r["nfev"][0]),
+                  steps=int(r["steps"][0]), zero=r["zero"][0], reason=r["reason"][0],
+                  params=chain if params is None else params, settings=s)
 
 
 def run(chain: Chain, s: Settings, t_out=None, record=True, params=None) -> Result:

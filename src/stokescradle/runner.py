@@ -15,6 +15,8 @@ import numpy as np
 
 from . import jit, layout, machine
 from .params import Chain, Settings
+from .result import label
+from .state import ST_CERTIFIED, STATUS
 from .system import geometry
 
 #: the machine's parts that :func:`stokescradle.jit.ensure_compiled` compiles in parallel
@@ -86,3 +88,17 @@ def run_one(packed, s: Settings, record=True, t_out=None):
         if all(w <= z for w, z in zip(want, size)):
             return (out,) + tuple(log[:w] for log, w in zip(logs, want))
         size = [max(w, z) for w, z in zip(want, size)]
+
+
+def summaries(out: dict) -> dict:
+    """The per-point columns of a run's outputs: outcome, e per pair, e_s per pair, contacts, t_end,
+    zero rule, reason, and the work (integrator steps, right-hand-side evaluations)."""
+    certified = out["status"] == ST_CERTIFIED
+    sep = out["ins"] == 0.0
+    e = np.where(certified[:, None], np.where(sep, np.abs(out["v"]), 0.0), np.nan)
+    outcome = np.array([label(c, row, bool(f)) for c, row, f in zip(certified, sep, out["full_sep"])],
+                       dtype=object)
+    return dict(outcome=outcome, e=e, e_s=out["e_s"], n_contacts=out["n_contacts"].astype(np.int64),
+                t_end=out["t_end"], zero=np.array(machine.ZERO_RULES, dtype=object)[out["zero"].astype(int)],
+                reason=np.array(STATUS, dtype=object)[out["status"].astype(int)],
+                nfev=out["nfev"].astype(np.int64), steps=out["steps"].astype(np.int64))

@@ -80,6 +80,7 @@ draw("wall", wall, wall_cfg)
 worst = (wall["e_sim"] - wall["e_closed"]).abs().max()
 St = float(grid(wall_cfg["St"])[20])
 r = simulate_chain(St, radii=(1, math.inf), masses=(1, math.inf), h_min=0.05, e_dry=0.9)
-Markdown(f"Largest |e_sim - e_(5.11)| over the {len(wall)} points: {worst:.1e}. At St = {St:.4g}: "
+Markdown(f"Largest |e_sim - e_(5.11)| over the {len(wall)} points, to the CSV's 10 digits: {worst:.1e} "
+         f"(the figure's lower panel has the difference at full precision, 1e-16). At St = {St:.4g}: "
          f"e = {r.e[0]:.12f}, (5.11) {float(pw.e12(St, 0.05, 0.9)):.12f}; the sphere leaves at "
          f"{r.velocities[0]:.12f} (the wall stays at {r.velocities[1]:g}).")
