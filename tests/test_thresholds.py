@@ -119,3 +119,21 @@ def test_every_recorded_sample_solves_the_equations_between_events(sc, rtol, tol
         worst = max(worst, float(np.max(np.abs(y1 - got) / (1 + np.abs(y1)))))
         checked += 1
     assert checked > 10 and worst < tol
+
+
+@pytest.mark.parametrize("h,e", [(0.05, 0.9), (0.01, 1.0), (0.1, 0.5)])
+@pytest.mark.parametrize("kind", ["unequal pair", "wall"])
+def test_a_pair_and_a_wall_at_their_thresholds_take_the_limit_from_below(h, e, kind):
+    """At St_c and St_s exactly, N = 2 (radius ratio 2) and a sphere against a wall: certified,
+    FA with e = 0 as just below; just above St_s the pair leaves, FS with e of order 1e-12."""
+    import math
+    from stokescradle import simulate_chain
+    kw = dict(radii=(1, 2.0), masses=(1, 8.0)) if kind == "unequal pair" else dict(radii=(1, math.inf),
+                                                                                    masses=(1, math.inf))
+    for St in (float(pw.St_c(h)), float(pw.St_s(h, e))):
+        below, at, above = (simulate_chain(St * (1 + k), h_min=h, e_dry=e, record=False, **kw)
+                            for k in (-1e-12, 0.0, 1e-12))
+        assert {below.reason, at.reason, above.reason} == {"certified"}
+        assert (at.outcome, at.e) == (below.outcome, below.e) == ("FA", (0.0,))
+        assert above.e[0] < 1e-10
+    assert above.outcome == "FS" and above.e[0] > 0.0
