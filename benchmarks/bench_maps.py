@@ -17,7 +17,7 @@ the medians too):
 (c) this package's ``simulate_many`` (validation and DataFrame included) at ``--rtol``, and (c')
     its compiled loop alone (``stokescradle.runner.run`` on packed chains, as (b) is).
 
-Each of (b2), (c) is run at ``--rtol`` (atol = rtol / 100); the share of ``undetermined`` is
+Each of (b2), (c) is run at ``--rtol`` (or (b2) at ``--prev-rtol``) (atol = rtol / 100); the share of ``undetermined`` is
 printed, since a speed holds only at a tolerance that leaves none on the scene.
 
 Accuracy: the largest |e23| error and the share of outcomes that differ from a reference, the
@@ -47,7 +47,11 @@ ap.add_argument("--stride", type=int, default=10)
 ap.add_argument("--rounds", type=int, default=5)
 ap.add_argument("--rtol", type=float, default=1e-6, help="this package's rtol (atol = rtol / 100)")
 ap.add_argument("--old-rtol", type=float, default=1e-10, help="ece98a9's rtol (atol = rtol / 100)")
+ap.add_argument("--prev-rtol", type=float, default=None,
+                help="2186869's rtol (atol = rtol / 100; default: --rtol): each at the loosest tolerance "
+                     "that leaves no undetermined on random points of the scene")
 a = ap.parse_args()
+a.prev_rtol = a.rtol if a.prev_rtol is None else a.prev_rtol
 H_MIN, E_DRY = 0.05, 0.9
 
 
@@ -150,7 +154,7 @@ for _ in range(a.rounds):
     old = run_old(M_old, S, D, a.old_rtol)
     tb.append((time.perf_counter() - t0) / S.size)
     t0 = time.perf_counter()
-    mid = prev.simulate_many(St=S, d23=D, rtol=a.rtol, atol=a.rtol / 100, **kw)
+    mid = prev.simulate_many(St=S, d23=D, rtol=a.prev_rtol, atol=a.prev_rtol / 100, **kw)
     tb2.append((time.perf_counter() - t0) / S.size)
     t0 = time.perf_counter()
     new = simulate_many(St=S, d23=D, rtol=a.rtol, atol=a.rtol / 100, **kw)
@@ -164,7 +168,7 @@ stats = [simulate(St=S[j], d23=D[j], rtol=a.rtol, atol=a.rtol / 100, record=Fals
 rows = [("(a) solve_ivp RK45 1e-8/1e-10, 4-D", ta, np.array([b[0] for b in base]), np.array([b[2] for b in base]),
          np.mean([b[3] for b in base])),
         (f"(b) ece98a9 machine {a.old_rtol:g}", tb, old[0][sub], old[1][sub], np.mean(old[2])),
-        (f"(b2) 2186869 package {a.rtol:g}", tb2, mid["outcome"].str.removeprefix("FS/").to_numpy()[sub],
+        (f"(b2) 2186869 package {a.prev_rtol:g}", tb2, mid["outcome"].str.removeprefix("FS/").to_numpy()[sub],
          mid["e23"].to_numpy()[sub], np.nan),
         (f"(c) this package {a.rtol:g}", tc, new["outcome"].str.removeprefix("FS/").to_numpy()[sub],
          new["e23"].to_numpy()[sub], np.mean([r.nfev for r in stats]))]

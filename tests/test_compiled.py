@@ -4,6 +4,7 @@ import os
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 PROBE = r"""
 import json, sys, warnings
@@ -35,3 +36,38 @@ def test_compiles_once_with_one_line_then_loads_from_the_cache(tmp_path):
     # and loaded indeed (a cache entry whose key changes from process to process, as a closure
     # over a compiled function's has, is silently compiled again: 13 s, not 1.5 s)
     assert time.perf_counter() - t0 < 6.0
+
+
+def test_every_compiled_module_is_in_the_cache_key():
+    # numba invalidates a cached function only when its own file changes; the package's key
+    # (stokescradle.jit.source_key) must therefore cover every file that holds compiled code,
+    # whichever decorator it uses (jit, hot or inline)
+    from numba.core.registry import CPUDispatcher
+
+    from stokescradle import jit, simulate
+
+    simulate(St=8.0, h_min=0.05, d23=0.0)
+    keyed = {p.resolve() for p in jit.compiled_sources()}
+    files = set()
+    for name, mod in list(sys.modules.items()):
+        if name.startswith("stokescradle"):
+            for v in vars(mod).values():
+                if isinstance(v, CPUDispatcher):
+                    files.add(Path(v.py_func.__code__.co_filename).resolve())
+    assert files and files <= keyed, sorted(str(f) for f in files - keyed)
+
+
+def test_a_lent_view_is_the_same_memory():
+    import numpy as np
+    from numba import njit
+
+    from stokescradle.jit import borrow
+
+    @njit
+    def write_through(a):
+        b = borrow(a)
+        b[1, 2] = 7.0
+        return b.shape[0] * 10 + b.shape[1], a[1, 2]
+
+    a = np.zeros((3, 4))
+    assert write_through(a) == (34, 7.0) and a[1, 2] == 7.0

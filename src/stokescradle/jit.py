@@ -19,11 +19,41 @@ import time
 from pathlib import Path
 
 from numba import njit
+from numba.core import cgutils, types
+from numba.extending import intrinsic
 
 jit = njit(cache=True, error_model="numpy")
 #: for the smallest helpers, called from many places: inlined into their callers by numba itself,
 #: which saves compiling them as functions of their own
 inline = njit(cache=True, inline="always")
+#: for the integrator's inner loops (a step, event location, the end-of-phase certificate): no
+#: reference counting, which they need not (they allocate nothing and return no array)
+hot = njit(cache=True, error_model="numpy", _nrt=False)
+
+
+
+@intrinsic
+def borrow(typingctx, a):
+    """A view of the array ``a`` that carries no reference count, for the arrays of the
+    integrator's inner loops, whose owner (an argument of the calling function) outlives them.
+
+    numba counts the references to an array with atomic instructions, one each time an array is
+    read out of a record, and in loops with branches its pruning pass removes few of them.  A view
+    without a count (its ``meminfo`` null) is what ``numba.carray`` makes of a raw pointer;
+    numba's increments of a null count are a test and no atomic.  Such a view must not outlive
+    its owner: lend it only inside a call that has the owner among its arguments, and never
+    return it (docs/design.md)."""
+    if not isinstance(a, types.Array):
+        return None
+
+    def codegen(context, builder, sig, args):
+        view = context.make_array(sig.args[0])(context, builder, value=args[0])
+        view.meminfo = cgutils.get_null_value(view.meminfo.type)
+        view.parent = cgutils.get_null_value(view.parent.type)
+        return view._getvalue()
+
+    return a(a), codegen
+
 
 _PACKAGE = Path(__file__).resolve().parent
 _done = False
@@ -40,7 +70,8 @@ def compiled_sources() -> list[Path]:
     keep = []
     for path in sorted(_PACKAGE.rglob("*.py")):
         text = path.read_text()
-        if "@jit" in text or "= jit(" in text or path.name in ("tableau.py", "lubrication.py"):
+        if any(mark in text for mark in ("@jit", "@hot", "@inline", "= jit(")) or path.name in (
+                "tableau.py", "lubrication.py"):
             keep.append(path)
     return keep
 

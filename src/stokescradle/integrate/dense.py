@@ -1,9 +1,9 @@
 """The quartic interpolant of a Dormand-Prince step (scipy's ``RkDenseOutput``): Q = K^T P."""
-from ..jit import inline, jit
+from ..jit import hot, inline
 from .tableau import P
 
 
-@jit
+@hot
 def coefficients(K, Q):
     """Q (m x 4) from the seven stages K (7 x m) of a step."""
     for i in range(Q.shape[0]):

@@ -10,14 +10,14 @@ the same problem to round-off.
 """
 import math
 
-from ..jit import inline, jit
+from ..jit import hot, inline, jit
 from .tableau import A, B, E, ERROR_EXPONENT, MAX_FACTOR, MIN_FACTOR, SAFETY
 
 #: the rows of A zero-padded to six, and B, as one tuple of rows: stage r combines rows 0..r-1
 _ROWS = tuple(tuple(A[r]) + (0.0,) * (6 - len(A[r])) for r in range(1, 6)) + (tuple(B),)
 
 
-@jit
+@hot
 def finite(y):
     for i in range(y.size):
         if not math.isfinite(y[i]):
@@ -35,7 +35,7 @@ def _combine(y, h, a, K, r, out):
         out[i] = y[i] + h * acc
 
 
-@jit
+@hot
 def error_norm(K, h, y, y_new, rtol, atol):
     """scipy's RMS norm of the embedded error estimate h K^T E, scaled by atol + rtol max|y|."""
     total = 0.0
@@ -48,7 +48,7 @@ def error_norm(K, h, y, y_new, rtol, atol):
     return math.sqrt(total / y.size)
 
 
-@jit
+@hot
 def _rms(x, y, rtol, atol):
     """RMS of x scaled by atol + |y| rtol."""
     total = 0.0
@@ -74,7 +74,7 @@ def shrink(err):
 def dopri_for(fun):
     """(step, initial_step) compiled for the right-hand side ``fun``."""
 
-    @jit
+    @hot
     def step(args, y, h, K, y_new, tmp):
         for r in range(5):
             _combine(y, h, _ROWS[r], K, r + 1, tmp)

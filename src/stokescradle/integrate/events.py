@@ -25,7 +25,7 @@ component), so that locating an event allocates nothing.
 """
 import numpy as np
 
-from ..jit import inline, jit
+from ..jit import hot, inline, jit
 from .dense import evaluate
 from .roots import EPS, brentq_for
 
@@ -90,7 +90,7 @@ def _locate_for(on_step):
     there is not ``left``)."""
     brentq = brentq_for(on_step)
 
-    @jit
+    @hot
     def locate(args, s_a, s_b, left):
         if _sign(on_step(args, s_a)) != left:
             s = s_b
@@ -117,7 +117,7 @@ def events_for(fun):
 
     locate = _locate_for(on_step)
 
-    @jit
+    @hot
     def start_signs(evargs, y, fy, armed, signs, W):
         big, scale = 0.0, 0.0
         for i in range(y.size):
@@ -141,7 +141,7 @@ def events_for(fun):
                     fire = k
         return fire
 
-    @jit
+    @hot
     def first_crossing(evargs, y0, h, Q, armed, signs, W, atol, rtol):
         hit, s_hit = -1, np.inf
         left, s_left = W[LEFT], W[S_LEFT]
@@ -173,7 +173,7 @@ def events_for(fun):
                     left[k], s_left[k] = right, s
         return hit, s_hit
 
-    @jit
+    @hot
     def update_signs(evargs, y, armed, signs, atol, rtol):
         """Signs at the end y of an accepted step with no crossing (a zero keeps the old sign)."""
         for k in range(signs.size):

@@ -5,7 +5,7 @@ pieces of this package are factories of this kind: numba caches a function that 
 another reliably, while one that receives it as an argument may fall back to (uncachable)
 function pointers.
 """
-from ..jit import jit
+from ..jit import hot
 
 EPS = 2.220446049250313e-16
 MAXITER = 100
@@ -16,7 +16,7 @@ def brentq_for(fun):
     where it changes sign (or is zero); converged, as scipy.optimize.brentq, when the bracket is
     narrower than xtol + rtol |x|."""
 
-    @jit
+    @hot
     def brentq(args, xa, xb, xtol, rtol):
         xpre, xcur = xa, xb
         xblk, fblk, spre, scur = 0.0, 0.0, 0.0, 0.0

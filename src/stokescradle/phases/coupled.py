@@ -32,12 +32,12 @@ import numpy as np
 
 from ..integrate import dense, dopri
 from ..integrate.events import N_SAMPLES, events_for, scratch
-from ..jit import inline, jit
-from ..layout import ALPHA, HF, H_MIN, C_E, INV_PG
+from ..jit import borrow, hot, inline, jit
+from ..layout import ALPHA, HF, H_MIN, C_E, INV_PG, Scene
 from ..state import (CONTACT, FINAL, GLUE, H, INS, LIMIT, RELEASE, SEALED, SEPARATE, ST_MAX_STEPS,
                      ST_STEP_SIZE, ST_T_MAX, TOUCH, V, End, State, copy_into, n_inside)
 from ..system.contact import contact_gap, entry_gap, h_crit
-from ..system.coupling import CD, CL, CR, GA, GB, NXT, PRV, contact_force, film_u, velocities
+from ..system.coupling import CD, CL, CR, GA, GB, NXT, PRV, Coupling, contact_force, film_u, velocities
 from .pair import sealed
 from .record import put_state
 
@@ -51,6 +51,8 @@ Reduced = namedtuple("Reduced", "S C K f x0 vdep vec")
 Work = namedtuple("Work", "K Q vec ev signs armed clus")
 Y, Y_NEW, TMP, F1, U, VEL, U_HMIN, USTAR, DINV, DIAG, SUB, C_OUT, ENERGY = range(13)
 TINY = 1e-300
+#: :func:`_advance` ended at an event (the other kinds are those of :class:`stokescradle.state.End`)
+EVENT = -1
 #: rejected tries of one step after which the step size has failed (a step that cannot be taken)
 MAX_REJECTED = 60
 
@@ -90,7 +92,7 @@ step, initial_step = dopri.dopri_for(rhs)
 start_signs, first_crossing, update_signs = events_for(event_value)
 
 
-@jit
+@hot
 def arm(R, armed):
     """Codes of the events (:mod:`stokescradle.integrate.events`: direction + 2, plus 10 times the
     gap's index + 1 when the event is that gap less a constant): a pair inside its film may leave
@@ -122,6 +124,22 @@ def reduced(S, C, K, kin, W):
 
 
 @jit
+def lend(R):
+    """``R`` as views without reference counts (:func:`stokescradle.jit.borrow`): for the
+    compiled loop of a call whose arguments own its arrays, never to be returned from it."""
+    S, C = R.S, R.C
+    return Reduced(Scene(S.St, borrow(S.P), borrow(S.w)), Coupling(borrow(C.cf), borrow(C.ci)), borrow(R.K),
+                   borrow(R.f), borrow(R.x0), R.vdep, borrow(R.vec))
+
+
+@jit
+def lend_work(W):
+    """``W`` likewise (:func:`lend`)."""
+    return Work(borrow(W.K), borrow(W.Q), borrow(W.vec), borrow(W.ev), borrow(W.signs), borrow(W.armed),
+                borrow(W.clus))
+
+
+@jit
 def event_end(R, kin, k, t, y, out):
     """The End of event k at (t, y) (written into ``out``); a film edge or roughness gap is put
     exactly at its value."""
@@ -143,12 +161,12 @@ def event_end(R, kin, k, t, y, out):
     return End(State(t, end.x, end.f), kind, p, 0.0)
 
 
-@jit
+@inline
 def _in_film(R, p):
     return p >= 0 and R.f[GLUE, p] == 0 and R.f[INS, p] != 0
 
 
-@jit
+@hot
 def clusters(R, W):
     """The clusters of the phase (module docstring): ``W.clus[p]`` the first pair of p's cluster
     (-1 if p is out of its film or glued); per pair the LDL^T factors of its cluster's band matrix
@@ -192,7 +210,7 @@ def clusters(R, W):
             x[C_OUT, o] = s / R.S.St
 
 
-@jit
+@hot
 def _boxed(R, p, E, x, ztol):
     """Whether pair p's box (module docstring) lies inside its film and beyond its contact gap,
     for its cluster's E = v^T A_c^-1 v: -1 if not, else 0, or, where its rest point u* is its
@@ -217,7 +235,7 @@ def _mass(w):
     return np.inf if w == 0.0 else 1.0 / w
 
 
-@jit
+@hot
 def _reach(R, c, y, W, left):
     """The most a cluster's internal motion can move its end sphere towards a neighbour pair
     (``left``: the cluster lies left of it): the sum of mass shares times the largest opening
@@ -251,7 +269,7 @@ def _reach(R, c, y, W, left):
     return acc
 
 
-@jit
+@hot
 def at_rest(R, y, v, res, W):
     """The certificate of the module docstring at gaps y, speeds v (a final speed of at most
     ``res`` is zero): -1 if it does not hold, else the largest speed it took as zero (0: none)."""
@@ -308,13 +326,14 @@ def integrated_phase(S, C, K, N, kin, lim, out, tr, n_tr, steps, nfev, W):
     a limit; the end state is written into ``out``.  ``N`` holds the tolerances and limits
     (:class:`stokescradle.machine.Numerics`), ``W`` the arrays (:func:`new_work`).  Returns
     (End, n_tr, steps, nfev)."""
-    R = reduced(S, C, K, kin, W)
+    W = lend_work(W)
+    R = lend(reduced(S, C, K, kin, W))
     arm(R, W.armed)
     coupled = n_inside(kin) >= 2
     if coupled and lim.certify:
         clusters(R, W)
     now = copy_into(kin, out)
-    y, y_new, tmp, t = W.vec[Y], W.vec[Y_NEW], W.vec[TMP], kin.t
+    y, t = W.vec[Y], kin.t
     for p in range(y.size):
         y[p] = kin.x[H, p]
     rhs(R, y, W.K[0])
@@ -324,20 +343,39 @@ def integrated_phase(S, C, K, N, kin, lim, out, tr, n_tr, steps, nfev, W):
         return event_end(R, kin, fire, t, y, out), n_tr, steps, nfev
     h = N.first_step
     if not h > 0.0:
-        h = initial_step(R, y, W.K[0], lim.t_stop - t, N.max_step, N.rtol, N.atol, tmp, W.vec[F1])
+        h = initial_step(R, y, W.K[0], lim.t_stop - t, N.max_step, N.rtol, N.atol, W.vec[TMP], W.vec[F1])
         nfev += 1
-    rejected = 0.0
     if lim.record:
         n_tr = put_state(tr, n_tr, t, y, kin.x[V])
-    edge = at_rest(R, y, kin.x[V], lim.res, W) if lim.certify and coupled else -1.0
-    if edge >= 0.0:                              # at rest already (the limit of a chain, say)
-        return End(now, FINAL, -1, max(edge, final_speeds(kin, now, lim.res, W.vec))), n_tr, steps, nfev
+    kind, code, edge = FINAL, -1, at_rest(R, y, kin.x[V], lim.res, W) if lim.certify and coupled else -1.0
+    if edge < 0.0:                               # else at rest already (the limit of a chain, say)
+        kind, code, t, edge, n_tr, steps, nfev = _advance(S, C, R, W, N, lim, coupled, t, h, borrow(now.x),
+                                                          borrow(now.f), borrow(tr), n_tr, steps, nfev)
+    if kind == EVENT:
+        return event_end(R, kin, code, t, W.vec[TMP], out), n_tr, steps, nfev
+    now = State(t, now.x, now.f)
+    if kind == LIMIT:
+        return End(now if code == ST_T_MAX else copy_into(kin, out), LIMIT, code, 0.0), n_tr, steps, nfev
+    if kind == SEALED:
+        return End(now, SEALED, -1, 0.0), n_tr, steps, nfev
+    return End(now, FINAL, -1, max(edge, final_speeds(kin, now, lim.res, W.vec))), n_tr, steps, nfev
+
+
+@hot
+def _advance(S, C, R, W, N, lim, coupled, t, h, x, f, tr, n_tr, steps, nfev):
+    """The step loop of :func:`integrated_phase` from the gaps ``W.vec[Y]`` at t, first step h,
+    its arrays lent (none is counted here, which is what makes a step cheap): writes each
+    accepted step's state into (x, f) and returns (kind, code, t, edge, n_tr, steps, nfev): EVENT
+    (code: the event, t its time, the state there in ``W.vec[TMP]``), FINAL (edge: the
+    certificate's zero) or SEALED at the state (x, f) at t, or LIMIT with code the status."""
+    y, y_new, tmp = W.vec[Y], W.vec[Y_NEW], W.vec[TMP]
+    rejected = 0.0
     while True:
         if steps >= N.max_steps:
-            return End(copy_into(kin, out), LIMIT, ST_MAX_STEPS, 0.0), n_tr, steps, nfev
+            return LIMIT, ST_MAX_STEPS, t, 0.0, n_tr, steps, nfev
         h = min(h, N.max_step, lim.t_stop - t)
         if not 10.0 * abs(np.nextafter(t, np.inf) - t) <= h < np.inf or rejected > MAX_REJECTED:
-            return End(copy_into(kin, out), LIMIT, ST_STEP_SIZE, 0.0), n_tr, steps, nfev
+            return LIMIT, ST_STEP_SIZE, t, 0.0, n_tr, steps, nfev
         step(R, y, h, W.K, y_new, tmp)
         nfev += 6
         if not (dopri.finite(y_new) and dopri.finite(W.K[6])):      # a gap through zero
@@ -351,10 +389,10 @@ def integrated_phase(S, C, K, N, kin, lim, out, tr, n_tr, steps, nfev, W):
         dense.coefficients(W.K, W.Q)
         k, s = first_crossing(R, y, h, W.Q, W.armed, W.signs, W.ev, N.atol, N.rtol)
         if lim.record:
-            n_tr = _samples(R, y, h, W.Q, k, s, t, now, tr, n_tr)
+            n_tr = _samples(R, y, h, W.Q, k, s, t, x, tr, n_tr)
         if k >= 0:
             dense.evaluate(y, h, W.Q, s, tmp)
-            return event_end(R, kin, k, t + s * h, tmp, out), n_tr, steps, nfev
+            return EVENT, k, t + s * h, 0.0, n_tr, steps, nfev
         update_signs(R, y_new, W.armed, W.signs, N.atol, N.rtol)
         t = t + h
         for p in range(y.size):
@@ -362,27 +400,27 @@ def integrated_phase(S, C, K, N, kin, lim, out, tr, n_tr, steps, nfev, W):
         h *= dopri.grow(err, rejected)
         rejected = 0.0
         for p in range(y.size):                  # the derivative at the step's end is -v
-            now.x[H, p], now.x[V, p] = y[p], -W.K[0, p]
-        now = State(t, now.x, now.f)
+            x[H, p], x[V, p] = y[p], -W.K[0, p]
         if lim.record:
-            n_tr = put_state(tr, n_tr, t, now.x[H], now.x[V])
-        edge = at_rest(R, y, now.x[V], lim.res, W) if lim.certify and coupled else -1.0
+            n_tr = put_state(tr, n_tr, t, x[H], x[V])
+        edge = at_rest(R, y, x[V], lim.res, W) if lim.certify and coupled else -1.0
         if edge >= 0.0:
-            return End(now, FINAL, -1, max(edge, final_speeds(kin, now, lim.res, W.vec))), n_tr, steps, nfev
-        if lim.certify and not coupled and sealed(S, C, now):
-            return End(now, SEALED, -1, 0.0), n_tr, steps, nfev
+            return FINAL, -1, t, edge, n_tr, steps, nfev
+        if lim.certify and not coupled and sealed(S, C, State(t, x, f)):
+            return SEALED, -1, t, 0.0, n_tr, steps, nfev
         if t >= lim.t_stop:
-            return End(now, LIMIT, ST_T_MAX, 0.0), n_tr, steps, nfev
+            return LIMIT, ST_T_MAX, t, 0.0, n_tr, steps, nfev
 
 
-@jit
-def _samples(R, y, h, Q, k, s, t, now, tr, n_tr):
-    """States at the sample points inside an accepted step, up to its first event (k, s)."""
+@hot
+def _samples(R, y, h, Q, k, s, t, x, tr, n_tr):
+    """States at the sample points inside an accepted step, up to its first event (k, s); ``x``
+    is scratch."""
     for j in range(1, N_SAMPLES):
         sj = j / N_SAMPLES
         if k >= 0 and sj >= s:
             break
-        dense.evaluate(y, h, Q, sj, now.x[H])
-        velocities(R.S, R.C, R.f, R.x0[H], R.x0[V], now.x[H], R.vec[U], now.x[V])
-        n_tr = put_state(tr, n_tr, t + sj * h, now.x[H], now.x[V])
+        dense.evaluate(y, h, Q, sj, x[H])
+        velocities(R.S, R.C, R.f, R.x0[H], R.x0[V], x[H], R.vec[U], x[V])
+        n_tr = put_state(tr, n_tr, t + sj * h, x[H], x[V])
     return n_tr

@@ -3,13 +3,13 @@ v_0..v_{n-1}: :data:`stokescradle.layout.STATE`) and rows of three numbers (even
 phases: t, kind, model).  A full log keeps its first rows and counts the rest (``n`` may exceed
 its length), so that the caller can tell and ask again with a larger one; writing never
 allocates, which keeps the compiled code small."""
-from ..jit import jit
+from ..jit import hot
 
 SAMPLE_DT = 0.02        # time between the states recorded within an exact phase (for plots)
 MAX_SAMPLES = 2000      # at most this many of them per phase
 
 
-@jit
+@hot
 def put_state(tr, n, t, h, v):
     if n < tr.shape[0]:
         m = h.size
@@ -19,7 +19,7 @@ def put_state(tr, n, t, h, v):
     return n + 1
 
 
-@jit
+@hot
 def put_row(log, n, a, b, c):
     if n < log.shape[0]:
         log[n, 0], log[n, 1], log[n, 2] = a, b, c

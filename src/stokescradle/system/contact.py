@@ -17,11 +17,11 @@ exactly (4.3): v_jk + (1 + e) v_ij / 2.  A wall (w = 0) takes any impulse withou
 """
 import math
 
-from ..jit import jit
+from ..jit import hot
 from ..layout import C_E, HF, H_MIN, INV_PG
 
 
-@jit
+@hot
 def h_crit(S, p, v):
     """Contact gap of pair p inside its film closing at speed v: the largest criterion (§6.3)."""
     h = S.P[H_MIN, p]
@@ -33,20 +33,20 @@ def h_crit(S, p, v):
     return h
 
 
-@jit
+@hot
 def contact_gap(S, p, inside, v):
     """Contact gap of pair p: :func:`h_crit` inside its film; outside, the roughness gap only."""
     return h_crit(S, p, v) if inside else S.P[H_MIN, p]
 
 
-@jit
+@hot
 def entry_gap(S, p):
     """The gap at which pair p's free flight ends: its film edge, or its roughness gap if larger
     (a film thinner than h_min: contact in the air)."""
     return max(S.P[HF, p], S.P[H_MIN, p])
 
 
-@jit
+@hot
 def impulse(S, p, v, e):
     """(4.3) for pair p with restitution e, on the pair speeds ``v`` (in place)."""
     vb = v[p]

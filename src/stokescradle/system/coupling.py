@@ -27,7 +27,7 @@ from collections import namedtuple
 
 import numpy as np
 
-from ..jit import inline, jit
+from ..jit import hot, inline, jit
 from ..layout import ALPHA, HF
 from ..state import GLUE, H, V
 from .forces import f_jit, phi_jit, phi_step_jit as phi_step
@@ -49,7 +49,7 @@ def _mass(w):
     return np.inf if w == 0.0 else 1.0 / w
 
 
-@jit
+@hot
 def couple(S, f, C):
     """Fill ``C`` for the glue flags of the state flags ``f`` (module docstring)."""
     n = f.shape[1]
@@ -97,8 +97,8 @@ def film_u(S, p, h):
 @inline
 def band(cf, ci, u, p):
     """(A u)_p for an active pair p (``cf``, ``ci``: the coupling's arrays, taken out of its
-    record once by the caller: every access of an array in a record costs an atomic reference
-    count in numba, which in the right-hand side was half the run time)."""
+    record once by the caller: numba counts each reference to an array read out of a record,
+    docs/design.md)."""
     s = cf[CD, p] * u[p]
     left, right = ci[PRV, p], ci[NXT, p]
     if left >= 0:
@@ -108,13 +108,13 @@ def band(cf, ci, u, p):
     return s
 
 
-@jit
+@hot
 def fill_u(S, h, u):
     for p in range(u.size):
         u[p] = film_u(S, p, h[p])
 
 
-@jit
+@hot
 def invariants(S, C, kin, u, K):
     """K (module docstring) of the phase that starts at ``kin``; 0 for glued pairs.  ``u`` is
     scratch, left holding u(h)."""
@@ -144,7 +144,7 @@ def force(S, p, h, v):
     return S.P[ALPHA, p] * f_jit(h, S.P[HF, p]) * v
 
 
-@jit
+@hot
 def contact_force(S, C, g, h, v):
     """N_g of glued pair g (module docstring): positive while it is pushed shut."""
     N = 0.0
