@@ -135,8 +135,13 @@ def test_reversing_a_chain_mirrors_the_result(sc):
     assert b.partition == tuple(sorted(tuple(sorted(N + 1 - i for i in grp)) for grp in a.partition))
 
 
+#: cradles whose inner pairs come to rest against glued blocks (docs/model.md, "A resting contact
+#: against a glued block"): they ended at max_events before that limit was taken
+BLOCKS = [dict(St=57.463163, h_min=0.05, e_dry=0.9, N=10), dict(St=3.162278, h_min=0.05, e_dry=0.9, N=7)]
+
+
 @pytest.mark.parametrize("sc", [dict(St=8.0, h_min=0.05, e_dry=0.9, N=5), dict(St=3.0, h_min=0.01, e_dry=0.5, N=4),
-                                dict(St=20.0, radii=(2, 1, 0.5), h_min=0.05, e_dry=1.0, gaps=(1, 0.3))])
+                                dict(St=20.0, radii=(2, 1, 0.5), h_min=0.05, e_dry=1.0, gaps=(1, 0.3))] + BLOCKS)
 def test_the_kinetic_energy_never_rises(sc):
     """Film forces only dissipate and contacts restitute at most elastically: the chain's kinetic
     energy, from the recorded pair speeds and the momentum, falls monotonically."""
@@ -157,3 +162,15 @@ def test_the_dry_cradle_is_the_limit_of_large_St(N):
     u = np.array(r.velocities)
     assert r.reason == "certified" and r.partition[-1] == (N,)
     assert u[-1] == pytest.approx(1.0, abs=1e-3) and np.max(np.abs(u[:-1])) < 1e-3
+
+
+@pytest.mark.parametrize("sc", BLOCKS)
+def test_a_pair_at_rest_against_a_glued_block_joins_it(sc):
+    """Certified, momentum exact, and the low-St seven-sphere cradle one agglomerate at rest
+    relative to itself (every sphere at the centre-of-mass speed 1/N)."""
+    r = simulate_chain(**sc, record=False)
+    u = np.array(r.velocities)
+    assert r.reason == "certified" and r.n_contacts < 1000
+    assert np.sum(u) == pytest.approx(1.0, abs=1e-12)
+    if sc["N"] == 7:
+        assert r.partition == (tuple(range(1, 8)),) and np.max(np.abs(u - 1 / 7)) < 1e-12

@@ -159,6 +159,25 @@ def _collapse(S, v, lo, hi):
 
 
 @jit
+def _come_to_rest(S, kin, p):
+    """Pair p glued at a resting contact: by (4.3) with e_dry = 0 if both its spheres are free; if
+    one belongs to a glued block, the whole block and p come to one speed (:func:`_collapse`, the
+    limit of the chain of such contacts between p and the block's pairs, which would otherwise
+    rebound the block's pairs as doublets of §6.4 at speeds below v_rest, without end)."""
+    lo, hi = p, p
+    while lo > 0 and kin.f[GLUE, lo - 1] != 0:
+        lo -= 1
+    while hi + 1 < kin.x.shape[1] and kin.f[GLUE, hi + 1] != 0:
+        hi += 1
+    if lo == hi:
+        impulse(S, p, kin.x[V], 0.0)
+    else:
+        _collapse(S, kin.x[V], lo, hi)
+    kin.x[V, p] = 0.0
+    kin.f[GLUE, p] = 1
+
+
+@jit
 def _next_at_contact(S, kin, p):
     n = kin.x.shape[1]
     for q in (p + 1, p - 1):
@@ -182,9 +201,7 @@ def chain(S, C, v_rest, kin, p, ev, n_ev):
     for k in range(1, MAX_CHAIN + 1):
         lo, hi = min(lo, p), max(hi, p)
         if kin.f[GLUE, p] == 0 and v[p] <= v_rest and _pushed_shut(S, C, kin, p):
-            impulse(S, p, v, 0.0)            # resting contact: glued by (4.3) with e_dry = 0
-            v[p] = 0.0
-            kin.f[GLUE, p] = 1
+            _come_to_rest(S, kin, p)         # resting contact: glued, with the block it joins
         else:
             impulse(S, p, v, S.P[layout.E_DRY, p])
             kin.f[GLUE, p] = 0

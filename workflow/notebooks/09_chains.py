@@ -53,9 +53,9 @@ Markdown("\n".join(rows) + "\n\nThe first column is a grid value (the bisected e
          "sphere's speed approaches the dry cradle's as St grows, by O(1/St): the films' loss.")
 
 # %% [markdown]
-# Seven spheres at St about 2 to 5 end `undetermined` (red): an inelastic collapse across flights
-# that the resting-contact rule does not take to its limit (docs/model.md, "Where it does not
-# certify"). The package says so rather than guess.
+# At low St the inner pairs of a long chain come to rest against each other one by one; a pair
+# that comes to rest against a glued block joins it (docs/model.md, "A resting contact against a
+# glued block"), so every cell of the figure is certified: a red cell would be `undetermined`.
 #
 # ## A striker of another size
 #
