@@ -12,7 +12,7 @@ LAYERS = [
     ("settings", {"validate", "params", "jit", "layout", "state", "result"}),
     ("physics", {"system", "pairwise"}),
     ("solvers", {"integrate", "phases", "machine"}),
-    ("API", {"runner", "outcome", "batch", "rk2", "scipy_stepper", "sequential", "soft", "models"}),
+    ("API", {"runner", "outcome", "batch", "rk2", "scipy_stepper", "sequential", "soft", "models", "lammps"}),
     ("sweeps", {"sweep"}),
     ("tables", {"scenes", "figures", "closed_tables", "check", "checktable", "precision", "compare", "dem_table", "scores",
                 "chains"}),

@@ -5,6 +5,7 @@ SI units:       simulate --radius 0.0127 --mass 0.0656 --viscosity 5.1 --h12-0 1
                          --p-gt 21e6 --e-dry 0.99
 A preset:       simulate --preset fig17-chrome --St 3   (presets: stokescradle.PRESETS)
 For DEM codes:  table --h-min 0.05 --e-dry 0.9 --out wet_restitution.csv
+LAMMPS plugin:  lammps build [--force]   (prints the path of pair_style wet/davis's library)
 Bad input prints one line naming the parameter and exits with status 2.
 """
 from __future__ import annotations
@@ -86,6 +87,12 @@ def _parser():
     t.add_argument("--St-max", dest="St_max", type=float, default=50.0, help="largest St (default 50)")
     t.add_argument("--n", type=int, default=100, help="number of St, geometrically spaced (default 100)")
     t.add_argument("--out", required=True, help="the CSV file to write")
+    lm = sub.add_parser("lammps", help="the LAMMPS plugin (pair_style wet/davis)",
+                        description="Build the plugin against the installed LAMMPS wheel (needs a C++ "
+                                    "compiler) and print its path, for 'plugin load' in a LAMMPS input.")
+    lm_sub = lm.add_subparsers(dest="lammps_command", required=True)
+    b = lm_sub.add_parser("build", help="compile the plugin (once; again after an edit or a new LAMMPS)")
+    b.add_argument("--force", action="store_true", help="compile even if the library is there")
     return ap
 
 
@@ -96,6 +103,17 @@ def _table(a) -> int:
     df = table(a.h_min, a.e_dry, a.hf23, a.St_min, a.St_max, a.n)
     write_text(to_csv(df, a.h_min, a.e_dry, a.hf23), a.out)
     print(f"{a.out}: {len(df)} rows, St {a.St_min:g} to {a.St_max:g}")
+    return 0
+
+
+def _lammps(a) -> int:
+    from .lammps import build
+
+    try:
+        print(build.plugin(force=a.force))
+    except build.Unavailable as err:        # no LAMMPS, no compiler, or a failed build: one line
+        print(f"error: {err}", file=sys.stderr)
+        return 2
     return 0
 
 
@@ -146,6 +164,8 @@ def main(argv=None) -> int:
     try:
         if a.command == "table":
             return _table(a)
+        if a.command == "lammps":
+            return _lammps(a)
         c = _collision(a)
         s = Settings(rtol=a.rtol, atol=a.atol, t_max=a.t_max, method=a.method)
         r = (run(c.chain(), s, record=a.arrays, params=c) if a.model == "exact"

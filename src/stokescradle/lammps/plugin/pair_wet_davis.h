@@ -1,0 +1,27 @@
+/* pair_style wet/davis : normal lubrication (Davis 2019, JFM, Eq. 2.2) + linear
+   spring-dashpot dry contact at gap h_min (prototype, written from scratch). */
+#ifndef LMP_PAIR_WET_DAVIS_H
+#define LMP_PAIR_WET_DAVIS_H
+
+#include "pair.h"
+
+namespace LAMMPS_NS {
+
+class PairWetDavis : public Pair {
+ public:
+  PairWetDavis(class LAMMPS *);
+  ~PairWetDavis() override;
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+
+ protected:
+  double **hf, **hmin, **mu, **kn, **edry, **zeta;    // per type pair
+  double *maxrad;                                     // per type max radius
+  void allocate();
+};
+
+}    // namespace LAMMPS_NS
+#endif

@@ -1,0 +1,59 @@
+"""Run a deck of :mod:`stokescradle.lammps` in LAMMPS (the wheel's ``lmp``) and read its result.
+
+The wheel's ``bin/lmp`` is a wrapper that puts MPICH's library on ``LD_LIBRARY_PATH`` and starts
+the real executable, so no environment needs setting.  A deck prints one ``RESULT key value ...``
+line; a run that prints none, or fails, raises with the last line LAMMPS wrote.
+"""
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+from ..validate import check, count, positive
+from . import build
+
+DECKS = Path(__file__).resolve().parent / "decks"
+#: a two-body run takes well under 10 s at 200 steps per contact; one that does not end is stopped
+TIMEOUT = 600
+
+
+def lmp() -> str:
+    """The ``lmp`` of the environment's LAMMPS wheel."""
+    here = Path(sys.prefix) / "bin" / "lmp"
+    found = str(here) if here.is_file() else shutil.which("lmp")
+    if not found:
+        raise build.Unavailable("lmp: no LAMMPS executable found; install the pinned wheels (environment.lock)")
+    return found
+
+
+def run_deck(deck: str, variables: dict) -> dict:
+    """Run ``decks/<deck>`` with ``-var`` values; returns its RESULT line as a dict of floats."""
+    cmd = [lmp(), "-in", str(DECKS / deck), "-log", "none", "-var", "plugin", str(build.plugin())]
+    for k, v in variables.items():
+        cmd += ["-var", k, repr(float(v))]
+    try:
+        done = subprocess.run(cmd, capture_output=True, text=True, timeout=TIMEOUT)
+    except subprocess.TimeoutExpired:
+        raise RuntimeError(f"lmp {deck}: no end within {TIMEOUT} s") from None
+    lines = done.stdout.strip().splitlines()
+    result = [ln for ln in lines if ln.startswith("RESULT ")]
+    if done.returncode != 0 or not result:
+        last = (done.stderr.strip().splitlines() or lines or ["(no output)"])[-1]
+        raise RuntimeError(f"lmp {deck}: {last}")
+    words = result[-1].split()[1:]
+    return {k: float(v) for k, v in zip(words[::2], words[1::2])}
+
+
+def two_body(St, steps_per_contact=50) -> dict:
+    """A head-on collision of two equal spheres (h_min 0.05, e_dry 0.9; films touching at the
+    start, closing at 1) with the plugin: ``e_wet`` (the separation speed when the gap is back at
+    the film, 0 if the pair sticks), ``escaped`` (1 or 0), ``steps``."""
+    St = positive("St", St)
+    n = count("steps_per_contact", steps_per_contact)
+    check("steps_per_contact", n, 10 <= n <= 10_000, "in [10, 10000]")
+    out = run_deck("two_body.in", {"St": St, "Nc": n})
+    if out.get("escaped", 0.0) == 0.0:
+        out["e_wet"] = 0.0
+    return out
