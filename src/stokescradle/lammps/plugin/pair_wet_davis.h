@@ -1,5 +1,5 @@
 /* pair_style wet/davis : normal lubrication (Davis 2019, JFM, Eq. 2.2) + linear
-   spring-dashpot dry contact at gap h_min (prototype, written from scratch). */
+   spring-dashpot dry contact at gap h_min (stokescradle; see pair_wet_davis.cpp). */
 #ifndef LMP_PAIR_WET_DAVIS_H
 #define LMP_PAIR_WET_DAVIS_H
 
