@@ -1,5 +1,5 @@
-"""The LAMMPS plugin (pair_style wet/davis): it builds against the pinned wheel, and a two-body
-collision run in LAMMPS gives the closed form (5.11)."""
+"""The LAMMPS plugin (pair_style wet/davis): it builds against the pinned wheel, a two-body
+collision run in LAMMPS gives the closed form (5.11), and three spheres the exact model's outcome."""
 import os
 import subprocess
 import sys
@@ -7,6 +7,7 @@ import sys
 import pytest
 
 from stokescradle import pairwise as pw
+from stokescradle import simulate
 from stokescradle.lammps import build, run
 
 
@@ -47,3 +48,13 @@ def test_no_compiler_is_one_line_and_no_library(tmp_path):
 def test_bad_steps_per_contact_is_refused_by_name():
     with pytest.raises(ValueError, match="steps_per_contact"):
         run.two_body(8.0, steps_per_contact=5)
+
+
+@pytest.mark.parametrize("St", [8.0, 20.0])
+def test_three_spheres_in_lammps_give_the_exact_outcome(St):
+    """The simultaneous collision (d23 = 0): the plugin's outcome is the exact model's, and e23
+    agrees to the dry contact's discretisation error (about 4e-4 here)."""
+    exact = simulate(St=St, d23=0.0, h_min=0.05, e_dry=0.9)
+    r = run.three_body(St, 0.0, steps_per_contact=50)
+    assert r["outcome"] == exact.outcome.removeprefix("FS/")
+    assert r["e12"] == pytest.approx(exact.e12, abs=1e-3) and r["e23"] == pytest.approx(exact.e23, abs=1e-3)

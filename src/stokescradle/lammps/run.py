@@ -11,7 +11,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from ..validate import check, count, positive
+from ..validate import check, count, finite, positive
 from . import build
 
 DECKS = Path(__file__).resolve().parent / "decks"
@@ -57,3 +57,24 @@ def two_body(St, steps_per_contact=50) -> dict:
     if out.get("escaped", 0.0) == 0.0:
         out["e_wet"] = 0.0
     return out
+
+
+#: the final label of three spheres from which pairs separated (1-2, 2-3), as in the paper
+_LABELS = {(False, False): "FA", (False, True): "NC", (True, False): "RNC", (True, True): "FS"}
+
+
+def three_body(St, d23=0.0, steps_per_contact=50) -> dict:
+    """Three equal spheres in a line (h_min 0.05, e_dry 0.9, equal films), sphere 1 striking at 1
+    with the 1-2 films touching, the 2-3 films ``d23`` film thicknesses apart: the final
+    ``outcome`` (FA, NC, RNC, FS; the paper's labels without the FS/ prefix), ``e12``, ``e23``
+    (separation speeds, 0 for a pair that stays in its film), ``steps``.  The run ends when each
+    pair is out of its film and opening or in it and at rest (below 1e-6)."""
+    St = positive("St", St)
+    d23 = finite("d23", d23)
+    check("d23", d23, d23 >= 0.0, ">= 0")
+    n = count("steps_per_contact", steps_per_contact)
+    check("steps_per_contact", n, 10 <= n <= 10_000, "in [10, 10000]")
+    out = run_deck("three_body.in", {"St": St, "d23": d23, "Nc": n})
+    apart = tuple(out[f"h{p}/hf"] > 1.0 and out[f"vr{p}"] < 0.0 for p in ("12", "23"))
+    return dict(outcome=_LABELS[apart], e12=-out["vr12"] if apart[0] else 0.0,
+                e23=-out["vr23"] if apart[1] else 0.0, steps=out["steps"])
