@@ -58,3 +58,10 @@ def test_three_spheres_in_lammps_give_the_exact_outcome(St):
     r = run.three_body(St, 0.0, steps_per_contact=50)
     assert r["outcome"] == exact.outcome.removeprefix("FS/")
     assert r["e12"] == pytest.approx(exact.e12, abs=1e-3) and r["e23"] == pytest.approx(exact.e23, abs=1e-3)
+
+
+def test_two_mpi_ranks_give_the_same_numbers():
+    """The two spheres on two ranks (the box split between them): the plugin's ghost atoms carry
+    the speeds (comm_modify vel yes), so the run is the serial one to the last printed digit."""
+    one, two = run.two_body(8.0, 50), run.two_body(8.0, 50, ranks=2)
+    assert two["escaped"] == 1.0 and two["e_wet"] == one["e_wet"] and two["steps"] == one["steps"]

@@ -6,6 +6,7 @@ line; a run that prints none, or fails, raises with the last line LAMMPS wrote.
 """
 from __future__ import annotations
 
+import os
 import shutil
 import subprocess
 import sys
@@ -28,13 +29,31 @@ def lmp() -> str:
     return found
 
 
-def run_deck(deck: str, variables: dict) -> dict:
-    """Run ``decks/<deck>`` with ``-var`` values; returns its RESULT line as a dict of floats."""
-    cmd = [lmp(), "-in", str(DECKS / deck), "-log", "none", "-var", "plugin", str(build.plugin())]
+def _mpi(ranks: int):
+    """(command prefix, environment) for ``ranks`` MPI processes: the wheel's ``mpiexec``, with
+    MPICH's library on ``LD_LIBRARY_PATH`` (the ``lmp`` wrapper sets it for itself, but under
+    ``mpiexec`` the ranks need it from the start)."""
+    if ranks == 1:
+        return [], None
+    mpiexec = Path(sys.prefix) / "bin" / "mpiexec"
+    if not mpiexec.is_file():
+        raise build.Unavailable("mpiexec: not found; install the pinned wheels (environment.lock)")
+    lib = str(Path(sys.prefix) / "lib")
+    env = dict(os.environ, LD_LIBRARY_PATH=os.pathsep.join(filter(None, [lib, os.environ.get("LD_LIBRARY_PATH")])))
+    return [str(mpiexec), "-np", str(ranks)], env
+
+
+def run_deck(deck: str, variables: dict, ranks: int = 1) -> dict:
+    """Run ``decks/<deck>`` with ``-var`` values on ``ranks`` MPI processes; returns its RESULT
+    line as a dict of floats."""
+    ranks = count("ranks", ranks)
+    check("ranks", ranks, ranks <= 64, "in [1, 64]")
+    prefix, env = _mpi(ranks)
+    cmd = prefix + [lmp(), "-in", str(DECKS / deck), "-log", "none", "-var", "plugin", str(build.plugin())]
     for k, v in variables.items():
         cmd += ["-var", k, repr(float(v))]
     try:
-        done = subprocess.run(cmd, capture_output=True, text=True, timeout=TIMEOUT)
+        done = subprocess.run(cmd, capture_output=True, text=True, timeout=TIMEOUT, env=env)
     except subprocess.TimeoutExpired:
         raise RuntimeError(f"lmp {deck}: no end within {TIMEOUT} s") from None
     lines = done.stdout.strip().splitlines()
@@ -46,14 +65,14 @@ def run_deck(deck: str, variables: dict) -> dict:
     return {k: float(v) for k, v in zip(words[::2], words[1::2])}
 
 
-def two_body(St, steps_per_contact=50) -> dict:
+def two_body(St, steps_per_contact=50, ranks=1) -> dict:
     """A head-on collision of two equal spheres (h_min 0.05, e_dry 0.9; films touching at the
-    start, closing at 1) with the plugin: ``e_wet`` (the separation speed when the gap is back at
-    the film, 0 if the pair sticks), ``escaped`` (1 or 0), ``steps``."""
+    start, closing at 1) with the plugin, on ``ranks`` MPI processes: ``e_wet`` (the separation
+    speed when the gap is back at the film, 0 if the pair sticks), ``escaped`` (1 or 0), ``steps``."""
     St = positive("St", St)
     n = count("steps_per_contact", steps_per_contact)
     check("steps_per_contact", n, 10 <= n <= 10_000, "in [10, 10000]")
-    out = run_deck("two_body.in", {"St": St, "Nc": n})
+    out = run_deck("two_body.in", {"St": St, "Nc": n}, ranks)
     if out.get("escaped", 0.0) == 0.0:
         out["e_wet"] = 0.0
     return out
