@@ -169,7 +169,7 @@ def _come_to_rest(S, kin, p):
         lo -= 1
     while hi + 1 < kin.x.shape[1] and kin.f[GLUE, hi + 1] != 0:
         hi += 1
-    if lo == hi:
+    if lo == hi:                             # the same limit; (4.3) keeps the free pair's rounding
         impulse(S, p, kin.x[V], 0.0)
     else:
         _collapse(S, kin.x[V], lo, hi)

@@ -12,6 +12,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+from ..result import label
 from ..validate import check, count, finite, positive
 from . import build
 
@@ -65,21 +66,20 @@ def run_deck(deck: str, variables: dict, ranks: int = 1) -> dict:
     return {k: float(v) for k, v in zip(words[::2], words[1::2])}
 
 
+def _steps(steps_per_contact) -> int:
+    n = count("steps_per_contact", steps_per_contact)
+    check("steps_per_contact", n, 10 <= n <= 10_000, "in [10, 10000]")
+    return n
+
+
 def two_body(St, steps_per_contact=50, ranks=1) -> dict:
     """A head-on collision of two equal spheres (h_min 0.05, e_dry 0.9; films touching at the
     start, closing at 1) with the plugin, on ``ranks`` MPI processes: ``e_wet`` (the separation
     speed when the gap is back at the film, 0 if the pair sticks), ``escaped`` (1 or 0), ``steps``."""
-    St = positive("St", St)
-    n = count("steps_per_contact", steps_per_contact)
-    check("steps_per_contact", n, 10 <= n <= 10_000, "in [10, 10000]")
-    out = run_deck("two_body.in", {"St": St, "Nc": n}, ranks)
+    out = run_deck("two_body.in", {"St": positive("St", St), "Nc": _steps(steps_per_contact)}, ranks)
     if out.get("escaped", 0.0) == 0.0:
         out["e_wet"] = 0.0
     return out
-
-
-#: the final label of three spheres from which pairs separated (1-2, 2-3), as in the paper
-_LABELS = {(False, False): "FA", (False, True): "NC", (True, False): "RNC", (True, True): "FS"}
 
 
 def three_body(St, d23=0.0, steps_per_contact=50) -> dict:
@@ -88,12 +88,9 @@ def three_body(St, d23=0.0, steps_per_contact=50) -> dict:
     ``outcome`` (FA, NC, RNC, FS; the paper's labels without the FS/ prefix), ``e12``, ``e23``
     (separation speeds, 0 for a pair that stays in its film), ``steps``.  The run ends when each
     pair is out of its film and opening or in it and at rest (below 1e-6)."""
-    St = positive("St", St)
     d23 = finite("d23", d23)
     check("d23", d23, d23 >= 0.0, ">= 0")
-    n = count("steps_per_contact", steps_per_contact)
-    check("steps_per_contact", n, 10 <= n <= 10_000, "in [10, 10000]")
-    out = run_deck("three_body.in", {"St": St, "d23": d23, "Nc": n})
+    out = run_deck("three_body.in", {"St": positive("St", St), "d23": d23, "Nc": _steps(steps_per_contact)})
     apart = tuple(out[f"h{p}/hf"] > 1.0 and out[f"vr{p}"] < 0.0 for p in ("12", "23"))
-    return dict(outcome=_LABELS[apart], e12=-out["vr12"] if apart[0] else 0.0,
+    return dict(outcome=label(True, apart, False), e12=-out["vr12"] if apart[0] else 0.0,
                 e23=-out["vr23"] if apart[1] else 0.0, steps=out["steps"])
