@@ -52,3 +52,20 @@ def choice(name, value, allowed):
         raise ValueError(f"{name} = {value!r} is out of range: {name} must be one of "
                          + ", ".join(repr(a) for a in allowed))
     return value
+
+
+def entries(name, arr, ok, allowed):
+    """Every entry of ``arr`` satisfies ``ok`` (a boolean array), else the first that does not is named."""
+    bad = np.flatnonzero(~np.asarray(ok))
+    if bad.size:
+        check(f"{name}[{bad[0]}]", float(arr[bad[0]]), False, allowed)
+
+
+def finite_vector(name, value) -> np.ndarray:
+    """``value`` as a non-empty 1-D float array of finite numbers."""
+    arr = np.asarray(value)
+    if arr.ndim != 1 or arr.size == 0 or arr.dtype.kind not in "iuf":
+        raise TypeError(f"{name} = {value!r} is not a non-empty 1-D array of numbers")
+    arr = arr.astype(float)
+    entries(name, arr, np.isfinite(arr), "finite")
+    return arr
