@@ -79,7 +79,8 @@ def _parser():
                           "collisions, or the soft-sphere DEM model")
     t = sub.add_parser("table", help="a wet-restitution table (CSV) for DEM codes",
                        description="e_wet of a pair (5.11) and the simultaneous three-sphere outcome, e12, e23 "
-                                   "against St; the header states the St definition and its conversions.")
+                                   "against St; the header states the St definition and its conversions, and "
+                                   "the parameters of LIGGGHTS' and Yade's wet restitution laws fitted to (5.11).")
     t.add_argument("--h-min", dest="h_min", type=float, required=True, help="contact gap / h12_0, in (0, 1)")
     t.add_argument("--e-dry", dest="e_dry", type=float, required=True, help="dry restitution, in (0, 1]")
     t.add_argument("--hf23", type=float, default=1.0, help="2-3 film / h12_0 (> 0, default 1)")
@@ -97,12 +98,13 @@ def _parser():
 
 
 def _table(a) -> int:
-    from .dem_table import table, to_csv
+    from .dem_table import fit_lines, fits, table, to_csv
     from .io import write_text
 
+    fitted = fits(a.h_min, a.e_dry, a.St_min, a.St_max, a.n)     # first: its checks are quick
     df = table(a.h_min, a.e_dry, a.hf23, a.St_min, a.St_max, a.n)
-    write_text(to_csv(df, a.h_min, a.e_dry, a.hf23), a.out)
-    print(f"{a.out}: {len(df)} rows, St {a.St_min:g} to {a.St_max:g}")
+    write_text(to_csv(df, a.h_min, a.e_dry, a.hf23, fitted), a.out)
+    print("\n".join([f"{a.out}: {len(df)} rows, St {a.St_min:g} to {a.St_max:g}"] + fit_lines(fitted)))
     return 0
 
 
