@@ -32,6 +32,7 @@ include: "workflow/rules/methods.smk"
 include: "workflow/rules/docs.smk"
 include: "workflow/rules/models.smk"
 include: "workflow/rules/chains.smk"
+include: "workflow/rules/lammps.smk"
 
 
 rule all:
@@ -43,6 +44,11 @@ rule all:
         "figures/logs/docs_check.txt",
         "figures/pairwise_models.csv",
         "figures/pairwise_models.pdf",
+        expand(
+            "figures/{study}.{ext}",
+            study=["lammps", "lammps_gas"],
+            ext=["csv", "json", "pdf"],
+        ),
         "figures/paper_method_scan.csv",
         expand(
             "figures/{study}.{ext}",

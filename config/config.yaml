@@ -128,7 +128,7 @@ notebooks:                             # literate notebooks, executed and render
     04_maps: {title: "Sequential collisions and maps (§5.3-5.4, figures 13-15): the window (5.19), FS/ outcomes, drift-back", figures: 3}
     05_rebound_criteria: {title: "Rebound criteria and the experiments (§6, figures 16-18): h_e, h_g, the glass criterion, the doublet", figures: 3}
     06_speed_accuracy: {title: "Speed against accuracy: the work-precision and stability charts, read for a user choosing a method", figures: 2}
-    08_dem: {title: "For discrete-element modellers: where the sequential and soft-sphere models fail, and a wet-restitution table", figures: 1}
+    08_dem: {title: "For discrete-element modellers: where the sequential and soft-sphere models fail, a wet-restitution table, and the paper's law in LAMMPS", figures: 3}
     09_chains: {title: "Chains of N spheres (the project's study): the wet Newton's cradle, a striker of another size, a sphere against a wall", figures: 3}
     07_paper_check: {title: "The paper check: every quoted number against the converged one and the paper's RK2, with the evidence", figures: 1}
 
@@ -173,3 +173,28 @@ chains:
     e_dry: [1.0, 0.9, 0.5]
     h_min: 0.05
     caption: "A sphere against a plane wall (the chain's second member of infinite radius and mass): e_wet simulated (circles) on the two-sphere closed form (5.11) with the pair's St built from the sphere's own mass and radius (lines). Bottom: their difference, at round-off."
+
+# The paper's law in LAMMPS against the exact model (figures/lammps.{csv,pdf}, stokescradle.lammps.study)
+lammps:
+  numerics: {steps_per_contact: 20, overlap: 0.1, v_rest: 1.0e-4}    # the three-sphere runs
+  pair:
+    St: [2.0, 3.0, 3.5, 4.0, 5.0, 6.0, 8.0, 10.0, 14.0, 20.0, 30.0, 50.0, 100.0]
+    h_min: 0.05
+    e_dry: 0.9
+    numerics: {steps_per_contact: 50, overlap: 0.02}
+  maps:                                # coarse grids of the map figures' scenes (y: h_min or d23)
+    fig08: {St: [3.0, 5.0, 7.0, 9.0, 11.0], y: [0.02, 0.05, 0.08]}
+    fig14: {St: [3.5, 4.0, 5.0, 5.5, 7.0, 9.0], y: [0.0, 1.0, 3.0]}
+    fig15: {St: [3.5, 4.0, 5.0, 5.5, 7.0, 9.0], y: [0.0, 1.0, 3.0]}
+  line: {figure: fig07, scene: {h_min: 0.05, e_dry: 1.0, hf23: 1.0}, St: [3.0, 4.0, 5.0, 6.0, 8.0, 10.0, 12.0]}
+  convergence: {St: 8.0, h_min: 0.05, e_dry: 0.9, steps_per_contact: [10, 20, 50, 100, 200]}
+  mpi: {St: 7.0, h_min: 0.05, e_dry: 0.9, d23: 0.0}
+  caption: "LAMMPS against the exact model. Top three rows: the three-sphere outcome in LAMMPS (squares filled with its colour) at coarse points of the scenes of figures 8, 14, 15, over the exact map (regions, bisected boundaries in black), wrong outcomes crossed in red; rows: the paper's law as the pair style wet/davis (this project's plugin), LAMMPS's stock wet set-up (granular hooke contact at touching + lubricate's squeeze term capped at h_min, off beyond the film), and the same calibrated per pair so that an isolated pair's e is (5.11) (lubricate's inner gap exp(1 - St_c)). 20 steps per dry contact, overlap at most 10 % of h_min. Bottom: an isolated pair's e against (5.11) (50 steps per contact); e23 of the simultaneous collision of figure 7's scene; the plugin's error in e against steps per dry contact; wall time per collision of each set-up and of the exact model, same run, and the same scene on 2 MPI ranks."
+
+# A wet granular gas in LAMMPS, plugin and stock law (figures/lammps_gas.{csv,pdf}, stokescradle.lammps.gas)
+lammps_gas:
+  gas: {St: 10.0, h_min: 0.05, e_dry: 0.9, n_side: 6, phi: 0.2, t_end: 10.0, n_out: 10, seed: 20190601,
+        steps_per_contact: 20, overlap: 0.05}
+  laws: [paper, stock]
+  ranks: [1, 2]
+  caption: "A freely cooling wet granular gas in LAMMPS: 216 equal spheres in a periodic box at solid fraction 0.2, random velocities with rms relative speed V, St = 10 on V, films 0.1 a, h_min = 0.05 of the film, e_dry = 0.9; the paper's law (plugin) against LAMMPS's stock wet set-up (granular + lubricate). Left: kinetic energy with Haff's law (1 + t / tau)^-2 fitted; middle: the number of clusters (spheres joined while their films overlap) over the number of spheres; right: wall time per particle-step, 1 and 2 MPI ranks (newton off), and whether 2 ranks give the 1-rank series to the printed digits."

@@ -44,7 +44,26 @@ def test_every_marker_names_a_generated_block(path):
     names = {m.group("name") for m in MARKER.finditer(path.read_text())}
     models = pd.DataFrame(dict(panel=["map", "convergence", "convergence"], scene="s", model="soft",
                                outcome="FA", exact_outcome="FA", stiffness=[None, 1e3, 1e4], error=[None, 0.3, 0.1]))
-    assert names <= set(blocks(CHECK, SCAN, models))
+    assert names <= set(blocks(CHECK, SCAN, models, LAMMPS))
+
+
+LAMMPS = pd.DataFrame(dict(panel=["map", "map", "map", "pair", "pair", "pair"], scene=["fig14"] * 3 + [None] * 3,
+                           law=["paper", "stock", "stock", "paper", "stock", "exact"],
+                           outcome=["NC", "FA", "FS/NC", None, None, None],
+                           exact_outcome=["NC", "NC", "NC", None, None, None],
+                           e12=[0.0, 0.0, 0.0, 0.5, 0.1, 0.52], e12_exact=[0.0, 0.0, 0.0, 0.52, 0.52, None],
+                           e23=[0.3, 0.0, 0.25, None, None, None], e23_exact=[0.3001, 0.3, 0.3, None, None, None]))
+
+
+def test_the_lammps_block_counts_wrong_outcomes_and_the_largest_e23_error():
+    """fig14 under the stock law: FA (wrong, also without the prefix) and FS/NC (wrong only with
+    it) against NC; the pair rows give the largest |e - (5.11)| per set-up, the exact curve none."""
+    assert blocks(CHECK, SCAN, lammps=LAMMPS)["lammps-findings"].splitlines()[2:] == [
+        "| figure 14 | plugin | 1 | 0 | 0.0001 |", "| figure 14 | stock | 2 | 2 | 0.3 |"]
+    from stokescradle.scores import lammps_summary
+    s = lammps_summary(LAMMPS).set_index(["scene", "law"])
+    assert s.loc[("fig14", "stock"), "wrong_ultimate"] == 1
+    assert s.loc[("pair", "stock"), "e12_error"] == pytest.approx(0.42) and ("pair", "exact") not in s.index
 
 
 def test_readme_is_a_front_page():

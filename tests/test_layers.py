@@ -16,7 +16,7 @@ LAYERS = [
     ("sweeps", {"sweep"}),
     ("tables", {"scenes", "figures", "closed_tables", "check", "checktable", "precision", "compare", "dem_table", "scores",
                 "chains"}),
-    ("plots", {"plotting", "plot_chains"}),
+    ("plots", {"plotting", "plot_chains", "plot_lammps"}),
     ("outputs", {"build", "docblocks", "render", "cli", "__main__"}),
 ]
 LEVEL = {m: i for i, (_, mods) in enumerate(LAYERS) for m in mods}

@@ -6,6 +6,7 @@ SI units:       simulate --radius 0.0127 --mass 0.0656 --viscosity 5.1 --h12-0 1
 A preset:       simulate --preset fig17-chrome --St 3   (presets: stokescradle.PRESETS)
 For DEM codes:  table --h-min 0.05 --e-dry 0.9 --out wet_restitution.csv
 LAMMPS plugin:  lammps build [--force]   (prints the path of pair_style wet/davis's library)
+LAMMPS input:   lammps deck --St 8 --h-min 0.05 --e-dry 0.9 [--N 5 --radii 1,0.5,... --law stock] --out in.wet
 Bad input prints one line naming the parameter and exits with status 2.
 """
 from __future__ import annotations
@@ -94,7 +95,55 @@ def _parser():
     lm_sub = lm.add_subparsers(dest="lammps_command", required=True)
     b = lm_sub.add_parser("build", help="compile the plugin (once; again after an edit or a new LAMMPS)")
     b.add_argument("--force", action="store_true", help="compile even if the library is there")
+    _deck_parser(lm_sub)
     return ap
+
+
+def _floats(text):
+    """A comma-separated list of numbers (one number for all)."""
+    try:
+        xs = tuple(float(x) for x in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a comma-separated list of numbers") from None
+    return xs[0] if len(xs) == 1 else xs
+
+
+def _inner(text):
+    """The stock law's inner gap: a number, or 'calibrated'."""
+    if text == "calibrated":
+        return text
+    try:
+        return float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number or 'calibrated'") from None
+
+
+#: option: help, of a chain in a LAMMPS deck (the keywords of simulate_chain)
+_CHAIN = {
+    "radii": "per sphere, relative to sphere 1 (default 1)", "masses": "per sphere (default radii^3)",
+    "velocities": "per sphere, in units of V (default 1,0,0,...)",
+    "films": "per pair, combined film / the 1-2 film (default 1)",
+    "gaps": "per pair, initial gap / the 1-2 film (default the films: touching)",
+    "h_min": "per pair, contact gap (roughness) / the 1-2 film", "e_dry": "per pair, dry restitution (default 1)",
+}
+
+
+def _deck_parser(lm_sub):
+    d = lm_sub.add_parser("deck", help="write the LAMMPS input of a chain (lj units, SI conversion in its header)",
+                          description="A commented LAMMPS input for a head-on wet collision of N spheres; "
+                                      "'lmp -in <file>' runs it and prints e of each pair.")
+    d.add_argument("--St", type=float, required=True, help="Stokes number of the 1-2 pair (> 0)")
+    d.add_argument("--N", type=int, default=None, help="number of spheres (>= 2; or from the lists' lengths)")
+    for k, h in _CHAIN.items():
+        d.add_argument(_opt(k), dest=k, type=_floats, metavar="X[,X...]", help=h, required=k == "h_min")
+    d.add_argument("--law", choices=("paper", "stock"), default="paper",
+                   help="paper: pair_style wet/davis (the plugin); stock: granular + lubricate")
+    d.add_argument("--inner", type=_inner, default=None, help="stock law: lubricate's inner gap / the film, "
+                   "or 'calibrated' to match (5.11) (default h_min)")
+    d.add_argument("--steps-per-contact", dest="steps_per_contact", type=int, default=50,
+                   help="time steps per dry contact, in [10, 10000] (default 50)")
+    d.add_argument("--overlap", type=float, default=0.02, help="largest overlap / h_min, in (0, 0.5] (default 0.02)")
+    d.add_argument("--out", required=True, help="the LAMMPS input file to write")
 
 
 def _table(a) -> int:
@@ -112,10 +161,27 @@ def _lammps(a) -> int:
     from .lammps import build
 
     try:
-        print(build.plugin(force=a.force))
+        if a.lammps_command == "build":
+            print(build.plugin(force=a.force))
+            return 0
+        return _deck(a)
     except build.Unavailable as err:        # no LAMMPS, no compiler, or a failed build: one line
         print(f"error: {err}", file=sys.stderr)
         return 2
+
+
+def _deck(a) -> int:
+    from .io import write_text
+    from .lammps import build, deck
+    from .params import Chain
+
+    chain = Chain(St=a.St, N=a.N, **{k: getattr(a, k) for k in _CHAIN if getattr(a, k) is not None})
+    numerics = deck.Numerics(steps_per_contact=a.steps_per_contact, overlap=a.overlap)
+    text = deck.write(chain, a.law, numerics, a.inner)        # validates before anything is built
+    if a.law == "paper":
+        text = deck.write(chain, a.law, numerics, a.inner, plugin=str(build.plugin()))
+    write_text(text, a.out)
+    print(f"{a.out}: {chain.N} spheres, law {a.law}; run it with: lmp -in {a.out}")
     return 0
 
 

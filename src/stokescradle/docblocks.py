@@ -18,7 +18,7 @@ import re
 import pandas as pd
 
 from .checktable import to_markdown
-from .scores import convergence_order, wrong_fraction
+from .scores import convergence_order, lammps_summary, wrong_fraction
 
 MARKER = re.compile(r"(<!-- build:(?P<name>[a-z0-9-]+) -->\n)(?P<body>.*?)(<!-- /build:(?P=name) -->)", re.S)
 VERDICTS = (("reproduced", "reproduced by the converged model"),
@@ -73,13 +73,28 @@ def _models(pm):
     return "\n".join(lines) + "\n"
 
 
-def blocks(check, scan, models=None):
+SET_UP = {"paper": "plugin", "stock": "stock", "stock-calibrated": "stock, calibrated"}
+
+
+def _lammps(lm):
+    """The deterministic findings of the LAMMPS comparison (not its wall times)."""
+    s = lammps_summary(lm)
+    s = s[s["scene"] != "pair"]
+    lines = ["| scene | set-up | points | wrong outcomes | largest e23 error |", "|---|---|---|---|---|"]
+    lines += [f"| {re.sub('^fig0?', 'figure ', r.scene)} | {SET_UP[r.law]} | {r.points} | "
+              f"{int(r.wrong)} | {r.e23_error:.2g} |" for r in s.itertuples()]
+    return "\n".join(lines) + "\n"
+
+
+def blocks(check, scan, models=None, lammps=None):
     """Every generated block, by name, from the paper check, the paper-method scan and (if given)
-    the pairwise-models tables."""
+    the pairwise-models and LAMMPS tables."""
     out = {"check-summary": _summary(check), "check-disputed": _disputed(check),
            "check-table": to_markdown(check), "paper-method-scan": _scan(scan)}
     if models is not None:
         out["dem-findings"] = _models(models)
+    if lammps is not None:
+        out["lammps-findings"] = _lammps(lammps)
     return out
 
 

@@ -34,10 +34,16 @@ class Drawing(Figure):
         return buf.getvalue()
 
 
-def new_figure(figsize, caption, **kw):
+def new_canvas(figsize, caption):
+    """An empty figure with its caption along the bottom."""
     fig = Drawing(figsize=figsize)
     if caption:
         fig.text(0.01, 0.005, caption, fontsize=7, ha="left", va="bottom", wrap=True)
+    return fig
+
+
+def new_figure(figsize, caption, **kw):
+    fig = new_canvas(figsize, caption)
     return fig, fig.subplots(**kw)
 
 
@@ -146,10 +152,10 @@ def _boundaries(ax, lines, runs, color, lw=1.0, ticks=True):
             ax.plot(g["St_lo"].iloc[1:], np.full(len(g) - 1, yv), "|", color=color, ms=5)
 
 
-def outcome_map(df, cfg, caption=None):
-    y = cfg["y"]["name"]
+def map_regions(ax, df, y, boundary="#d95f02", ticks=True):
+    """An exact map's regions (filled, hatched, labelled) and its bisected boundaries on ``ax``,
+    from a map figure's table ``df`` whose other parameter is ``y``."""
     lines = [(yv, g.sort_values("St_lo")) for yv, g in df.groupby(y)]
-    fig, ax = new_figure((6.4, 4.6), caption)
     polys, runs = _map_regions(lines)
     # one compound path per outcome, every piece counter-clockwise: abutting pieces of one path are
     # then filled (and hatched) as one region, so no antialiasing seam shows where they meet
@@ -157,10 +163,15 @@ def outcome_map(df, cfg, caption=None):
         pieces = [_ccw_path(xs, ys) for xs, ys, o in polys if o == out]
         ax.add_patch(PathPatch(Path.make_compound_path(*pieces), facecolor=FILL[out], lw=0, hatch=HATCH.get(out),
                                hatchcolor=HATCH_COLOR.get(out, "k"), label=out))
-    _boundaries(ax, lines, runs, "#d95f02")
-    ax.plot([], [], "|", color="#d95f02", label="bisected boundary")
+    _boundaries(ax, lines, runs, boundary, ticks=ticks)
     ax.set(xlabel=r"$St$", ylabel=SYMBOL.get(y, y), xlim=(df["St_lo"].min(), df["St_hi"].max()),
            ylim=(lines[0][0], lines[-1][0]))
+
+
+def outcome_map(df, cfg, caption=None):
+    fig, ax = new_figure((6.4, 4.6), caption)
+    map_regions(ax, df, cfg["y"]["name"])
+    ax.plot([], [], "|", color="#d95f02", label="bisected boundary")
     ax.legend(fontsize=8, loc="upper right", framealpha=0.9, edgecolor="k")
     return finish(fig, caption)
 

@@ -92,3 +92,55 @@ from stokescradle.dem_table import table
 t = table(0.05, 0.9, St_min=1.0, St_max=40.0, n=12)
 Markdown("\n".join(["| St | e_wet | outcome | e12 | e23 |", "|---|---|---|---|---|"]
                    + [f"| {r.St:.4g} | {r.e_wet:.4f} | {r.outcome} | {r.e12:.4f} | {r.e23:.4f} |" for r in t.itertuples()]))
+
+# %% [markdown]
+# ## The paper's law in LAMMPS
+#
+# A DEM user runs an engine, not this package. The package ships the paper's law as a LAMMPS pair
+# style, `pair_style wet/davis` (`stokescradle.lammps`, built against the pinned LAMMPS wheel by
+# `python -m stokescradle lammps build`): the film force (2.2) with its taper while
+# $\hat h_{min} < \hat h < \hat h_f$, and below $\hat h_{min}$ a linear spring-dashpot whose
+# restitution is $e_{dry}$. Against it stands what LAMMPS ships, set up as a user would:
+# `granular hooke` contact at touching and `lubricate`'s squeeze term $6\pi\mu a^{*2} v/h$,
+# its gap held at $h_{in}$ below its inner cut-off and no force beyond the film. Its momentum
+# integral from contact to the film is $1 + \ln(\hat h_f/h_{in})$ against the paper's $St_c$ (5.5),
+# so a user's $h_{in} = \hat h_{min}$ dissipates far more; the *calibrated* stock law takes
+# $h_{in} = \hat h_f\,e^{1 - St_c}$ so that an isolated pair's $e$ is (5.11). The workflow runs all
+# three on coarse grids of the map scenes and on figure 7's simultaneous collision
+# (`figures/lammps.csv`):
+
+# %%
+from stokescradle.plot_lammps import comparison, gas
+
+lm, lm_cfg = read_figure("lammps")
+comparison(lm, maps, y_names, lm_cfg["line"])
+
+# %%
+s = scores.lammps_summary(lm)
+rows = ["| scene | set-up | points | wrong | wrong without FS/ | largest e12 error | largest e23 error |",
+        "|---|---|---|---|---|---|---|"]
+rows += [f"| {r.scene} | {r.law} | {r.points} | {r.wrong:.0f} | {r.wrong_ultimate:.0f} | {r.e12_error:.2g} | "
+         f"{r.e23_error:.2g} |" for r in s.itertuples() if r.scene != "pair"]
+pair = s[s["scene"] == "pair"].set_index("law")["e12_error"]
+Markdown("\n".join(rows) + "\n\nLargest error of an isolated pair's e against (5.11): "
+         + ", ".join(f"{k} {v:.2g}" for k, v in pair.items()) + ".")
+
+# %% [markdown]
+# The stock set-up gets most outcomes wrong: its pairs stick where the paper's rebound. Calibrated
+# to the pair's restitution it gets the pair right and most outcomes, but not the simultaneous
+# collisions' $e_{23}$ nor every outcome near a boundary: where two films act at once the shape of
+# the force law matters, not only its integral. The plugin agrees with the exact model to its
+# time-step error.
+#
+# The same laws in a scene only a DEM engine holds, a freely cooling wet granular gas of 216
+# spheres in a periodic box (`figures/lammps_gas.csv`):
+
+# %%
+g, g_cfg = read_figure("lammps_gas")
+gas(g, g_cfg["gas"]["n_side"] ** 3)
+
+# %%
+runs = g[g["panel"] == "run"]
+Markdown("Haff's time $\\tau$ of $E_k/E_{k,0} = (1 + t/\\tau)^{-2}$: "
+         + ", ".join(f"{r.law} on {r.ranks:.0f} rank(s) {r.tau:.3f}" for r in runs.itertuples())
+         + ". The stock law's films dissipate more, so its gas cools faster and clusters more.")

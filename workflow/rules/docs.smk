@@ -11,6 +11,7 @@ rule docs_check:
         check="figures/paper_check.csv",
         scan="figures/paper_method_scan.csv",
         models="figures/pairwise_models.csv",
+        lammps="figures/lammps.csv",
         docs=DOCS,
     output:
         "figures/logs/docs_check.txt",
@@ -30,6 +31,7 @@ rule update_docs:
         check="figures/paper_check.csv",
         scan="figures/paper_method_scan.csv",
         models="figures/pairwise_models.csv",
+        lammps="figures/lammps.csv",
         docs=DOCS,
     output:
         touch("figures/logs/docs_updated.txt"),

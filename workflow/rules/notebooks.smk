@@ -13,6 +13,11 @@ rule notebook:
         studies=expand("figures/{study}.csv", study=("work_precision", "stability")),
         check="figures/paper_check.csv",
         beyond="figures/pairwise_models.csv",
+        lammps=expand(
+            "figures/{study}.{ext}",
+            study=("lammps", "lammps_gas"),
+            ext=("csv", "json"),
+        ),
         chains=expand(
             "figures/{study}.{ext}",
             study=("cradle", "striker", "wall"),

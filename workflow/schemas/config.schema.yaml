@@ -5,7 +5,7 @@ description: >
   naming the key instead of silently turning a feature off.
 type: object
 additionalProperties: false
-required: [solver, paper_method, paper_check, paper_method_scan, notebooks, methods, figures, pairwise_models, chains]
+required: [solver, paper_method, paper_check, paper_method_scan, notebooks, methods, figures, pairwise_models, chains, lammps, lammps_gas]
 definitions:
   range:
     type: object
@@ -30,6 +30,14 @@ definitions:
       preset: {enum: [fig16-stainless, fig16-chrome, fig17-chrome, fig18-chrome, sec63-donahue]}
       label: {type: string}
   caption: {type: string, minLength: 1}
+  St_list: {type: array, minItems: 2, maxItems: 40, items: {type: number, minimum: 0.01, maximum: 1000}}
+  dem_numerics:
+    type: object
+    additionalProperties: false
+    properties:
+      steps_per_contact: {type: integer, minimum: 10, maximum: 1000}
+      overlap: {type: number, exclusiveMinimum: 0, maximum: 0.5}
+      v_rest: {type: number, exclusiveMinimum: 0, maximum: 0.01}
   xtol: {type: number, exclusiveMinimum: 0, maximum: 0.01}
   e_dry_list: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0, maximum: 1}}
   h_min: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
@@ -248,3 +256,71 @@ properties:
           then: {$ref: "#/definitions/closed_regimes"}
         - if: {properties: {kind: {const: glass}}}
           then: {$ref: "#/definitions/glass"}
+  lammps:
+    type: object
+    additionalProperties: false
+    required: [numerics, pair, maps, line, convergence, mpi, caption]
+    properties:
+      numerics: {$ref: "#/definitions/dem_numerics"}
+      pair:
+        type: object
+        additionalProperties: false
+        required: [St, h_min, e_dry]
+        properties:
+          St: {$ref: "#/definitions/St_list"}
+          h_min: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+          e_dry: {type: number, exclusiveMinimum: 0, maximum: 1}
+          numerics: {$ref: "#/definitions/dem_numerics"}
+      maps:
+        type: object
+        minProperties: 1
+        additionalProperties: false
+        patternProperties:
+          "^fig(08|14|15)$":
+            type: object
+            additionalProperties: false
+            required: [St, y]
+            properties:
+              St: {$ref: "#/definitions/St_list"}
+              y: {type: array, minItems: 1, maxItems: 20, items: {type: number, minimum: 0, maximum: 100}}
+      line:
+        type: object
+        additionalProperties: false
+        required: [figure, scene, St]
+        properties:
+          figure: {enum: [fig07]}
+          scene: {$ref: "#/definitions/scene"}
+          St: {$ref: "#/definitions/St_list"}
+      convergence:
+        type: object
+        additionalProperties: false
+        required: [St, h_min, e_dry, steps_per_contact]
+        properties:
+          St: {type: number, minimum: 0.01, maximum: 1000}
+          h_min: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+          e_dry: {type: number, exclusiveMinimum: 0, maximum: 1}
+          steps_per_contact: {type: array, minItems: 2, maxItems: 10, items: {type: integer, minimum: 10, maximum: 1000}}
+      mpi: {$ref: "#/definitions/scene"}
+      caption: {$ref: "#/definitions/caption"}
+  lammps_gas:
+    type: object
+    additionalProperties: false
+    required: [gas, laws, ranks, caption]
+    properties:
+      gas:
+        type: object
+        additionalProperties: false
+        properties:
+          St: {type: number, minimum: 0.01, maximum: 10000}
+          h_min: {type: number, minimum: 0.001, maximum: 0.5}
+          e_dry: {type: number, minimum: 0.001, maximum: 1}
+          n_side: {type: integer, minimum: 2, maximum: 20}
+          phi: {type: number, minimum: 0.01, maximum: 0.3}
+          t_end: {type: number, minimum: 0.001, maximum: 1000}
+          n_out: {type: integer, minimum: 1, maximum: 100}
+          seed: {type: integer, minimum: 1}
+          steps_per_contact: {type: integer, minimum: 10, maximum: 1000}
+          overlap: {type: number, minimum: 0.001, maximum: 0.5}
+      laws: {type: array, minItems: 1, uniqueItems: true, items: {enum: [paper, stock]}}
+      ranks: {type: array, minItems: 1, uniqueItems: true, items: {type: integer, minimum: 1, maximum: 4}}
+      caption: {$ref: "#/definitions/caption"}

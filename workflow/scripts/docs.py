@@ -7,7 +7,8 @@ from stokescradle.io import logged, write_text
 
 sm = snakemake  # noqa: F821
 with logged(sm.log[0]) as log:
-    generated = blocks(pd.read_csv(sm.input.check), pd.read_csv(sm.input.scan), pd.read_csv(sm.input.models))
+    generated = blocks(pd.read_csv(sm.input.check), pd.read_csv(sm.input.scan), pd.read_csv(sm.input.models),
+                       pd.read_csv(sm.input.lammps))
     found = []
     for path in sm.input.docs:
         with open(path) as fh:
