@@ -72,7 +72,8 @@ def _line(ax, d, cfg):
         ax.plot(g["St"], g["e23"], ls="", ms=5, mfc="none", **dict(st, label=None))
     ax.set(xlabel=r"$St$", ylabel=r"$e_{23}$", ylim=(-0.02, 1.0),
            title=f"simultaneous collision ({cfg['figure'].replace('fig0', 'figure ')}'s scene,\n"
-                 + r"$\hat h_{min}$" + f" = {cfg['scene']['h_min']:g}, " + r"$e_{dry}$" + f" = {cfg['scene']['e_dry']:g})")
+                 + r"$\hat h_{min}$" + f" = {cfg['scene']['h_min']:g}, "
+                 + r"$e_{dry}$" + f" = {cfg['scene']['e_dry']:g})")
     ax.legend(fontsize=6.5, loc="upper left")
 
 
@@ -142,7 +143,8 @@ def gas(df, N, caption=None):
                 title="clustering (spheres joined by overlapping films)")
     axes[1].legend(fontsize=6.5, loc="lower left")
     runs = r.reset_index()
-    names = [f"{'plugin' if k == 'paper' else 'stock'}\n{n} rank{'s' * (n > 1)}" for k, n in zip(runs["law"], runs["ranks"])]
+    names = [f"{'plugin' if k == 'paper' else 'stock'}\n{n} rank{'s' * (n > 1)}"
+             for k, n in zip(runs["law"], runs["ranks"])]
     axes[2].bar(range(len(runs)), runs["ns_per_particle_step"], color=[LAW_STYLE[k]["color"] for k in runs["law"]])
     axes[2].set_xticks(range(len(runs)), names, fontsize=7)
     for i, row in runs.iterrows():

@@ -244,7 +244,8 @@ def _report(chain, lay) -> list:
     names = pair_names(chain.N)
     lines = [f'print "e{name} = $(v_e{p + 1}:%.12g)"' for p, name in enumerate(names)]
     fields = ["done $(v_done)", "fs $(f_fs>0)", "steps $(step)", "time $(time:%.12g)"]
-    fields += [f"apart{p + 1} $(v_h{p + 1}>{_f(lay['hf'][p])}) e{p + 1} $(v_e{p + 1}:%.12g)" for p in range(chain.N - 1)]
+    fields += [f"apart{p + 1} $(v_h{p + 1}>{_f(lay['hf'][p])}) e{p + 1} $(v_e{p + 1}:%.12g)"
+               for p in range(chain.N - 1)]
     fields += [f"u{i + 1} $(vx[{i + 1}]:%.12g)" for i in range(chain.N)]
     return lines + ['print "RESULT ' + " ".join(fields) + '"']
 
