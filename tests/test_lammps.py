@@ -54,6 +54,15 @@ def test_unequal_spheres_give_5_11_at_the_pairs_own_St_and_conserve_momentum():
     assert r.velocities[1] - r.velocities[0] == pytest.approx(r.e12, abs=1e-11)
 
 
+def test_a_sphere_against_a_wall_gives_5_11_at_its_own_St():
+    """The wall (radius and mass inf) is an atom a million radii across that is not integrated:
+    the pair's St is the sphere's own, so (5.11) at St; the wall keeps its speed, 0."""
+    inf = float("inf")
+    r = driver.simulate_chain(10.0, radii=(1.0, inf), masses=(1.0, inf), h_min=0.05, e_dry=0.9)
+    assert r.certified and r.outcome == "FS" and r.velocities[1] == 0.0
+    assert r.e12 == pytest.approx(float(pw.e12(10.0, 0.05, 0.9)), abs=5e-4) and r.velocities[0] == -r.e12
+
+
 @pytest.mark.parametrize("St", [8.0, 20.0])
 def test_three_spheres_in_lammps_give_the_exact_outcome(St):
     """The simultaneous collision (d23 = 0): the plugin's outcome is the exact model's, and e23
@@ -115,7 +124,8 @@ def test_a_written_deck_runs_under_the_wheels_lmp_and_prints_e(tmp_path):
 
 
 @pytest.mark.parametrize("kw, match", [
-    (dict(N=3, radii=(1.0, 1.0, float("inf")), masses=(1.0, 1.0, float("inf"))), "radii\\[-1\\] = inf"),
+    (dict(N=3, law="stock", radii=(1.0, 1.0, float("inf")), masses=(1.0, 1.0, float("inf"))),
+     "the stock law needs equal radii"),
     (dict(N=3, Pg=2.0), "Pg/c_e"),
     (dict(N=3, glued=(False, True)), "glued: a glued pair is not supported"),
     (dict(N=3, law="stock", radii=(1.0, 2.0, 1.0)), "the stock law needs equal radii"),

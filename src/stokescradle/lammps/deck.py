@@ -85,13 +85,10 @@ def calibrated_inner(h_min) -> float:
 
 
 def supported(chain, law, inner=None):
-    """Refuse, by name, what the LAMMPS decks do not hold: a wall, glued pairs, the
-    glass-transition and EHD criteria (the contact gap is fixed per type pair), and for the stock
-    law unequal radii (``pair lubricate`` is monodisperse)."""
+    """Refuse, by name, what the LAMMPS decks do not hold: glued pairs, the glass-transition and
+    EHD criteria (the contact gap is fixed per type pair), and for the stock law unequal radii
+    (``pair lubricate`` is monodisperse), so also a wall."""
     choice("law", law, LAWS)
-    if chain.wall:
-        raise ValueError("radii[-1] = inf is out of range: a wall is not supported in LAMMPS (pair styles act "
-                         "between atoms)")
     if chain.h_min is None or chain.Pg is not None or chain.c_e is not None:
         raise ValueError("Pg/c_e: only the roughness criterion h_min is supported in LAMMPS (the contact gap "
                          "is fixed per type pair)")
@@ -117,13 +114,24 @@ def _inner(inner, h_min, hf):
     return np.full(len(hf), float(inner))
 
 
+#: a wall is an atom this many times the largest sphere's radius (and its fifth power times the
+#: mass), not integrated: the plugin's reduced radius a* of the wall pair is then the sphere's to a
+#: relative 1e-6 (and its reduced mass to round-off), below the step's error; positions of 1e6
+#: radii still resolve a gap to 1e-10 radii
+WALL = 1e6
+
+
 def layout(chain, numerics: Numerics) -> dict:
-    """The scene in LAMMPS units: per sphere radius, mass, x, u; per pair film hf, contact gap
-    h_min, reduced mass, stiffness kn, e_dry; the viscosity mu, the film unit and the step dt."""
+    """The scene in LAMMPS units: per sphere radius, mass, x, u (a wall as the atom of
+    :data:`WALL`); per pair film hf, contact gap h_min, reduced mass, stiffness kn, e_dry; the
+    viscosity mu, the film unit and the step dt."""
     R, M = np.asarray(chain.radii, float), np.asarray(chain.masses, float)
     films, gaps = np.asarray(chain.films, float), np.asarray(chain.gaps, float)
     unit = 0.1 * R.min() / films.max()
-    g = pairs(R, M)
+    g = pairs(R, M)                      # the reduced radii and masses, a wall's exactly
+    if chain.wall:
+        R, M = R.copy(), M.copy()
+        R[-1], M[-1] = WALL * R[:-1].max(), WALL ** 5 * M[:-1].max()
     x = np.concatenate([[0.0], np.cumsum(R[:-1] + R[1:] + gaps * unit)])
     u = np.asarray(chain.velocities, float)
     v_ref = max(1.0, float(u.max() - u.min()))
@@ -173,7 +181,8 @@ def _header(chain, law, lay, numerics, inner) -> list:
 
 def _atoms(chain, lay) -> list:
     N, R = chain.N, lay["R"]
-    lo, hi, side = lay["x"][0] - 2 * R.max(), lay["x"][-1] + 2 * R.max(), R.max() + 1.0
+    big = R[:-1].max() if chain.wall else R.max()
+    lo, hi, side = lay["x"][0] - 2 * big, lay["x"][-1] + 2 * big, R.max() + 1.0
     lines = ["units lj", "atom_style sphere", "atom_modify map array", "dimension 3",
              "boundary s f f          # shrink-wrapped along the line: the spheres may fly apart",
              "comm_modify vel yes     # the film force needs the neighbours' velocities, also on ghost atoms",
@@ -182,7 +191,9 @@ def _atoms(chain, lay) -> list:
     for i in range(N):
         lines += [f"create_atoms {i + 1} single {_f(lay['x'][i])} 0 0",
                   f"set atom {i + 1} diameter {_f(2 * R[i])} mass {_f(lay['M'][i])} vx {_f(lay['u'][i])}"]
-    return lines
+    moving = N - 1 if chain.wall else N
+    return lines + [f"group mobile id 1:{moving}" + ("   # the wall (the last atom) keeps its speed" if chain.wall
+                                                       else "")]
 
 
 #: what a pair style needs of a type pair: its types ("I J" or "* *"), film hf, contact gap
@@ -263,7 +274,7 @@ def write(chain, law="paper", numerics=None, inner=None, plugin="wetdavisplugin.
     skin = _f(lay["hf"].max())
     body = (_atoms(chain, lay) + pair_lines(law, _type_pairs(chain, lay, inner), lay["mu"], plugin)
             + [f"neighbor {skin} nsq", "neigh_modify every 1 delay 0 check yes",
-               "fix move all nve/sphere", f"timestep {_f(lay['dt'])}"]
+               "fix move mobile nve/sphere", f"timestep {_f(lay['dt'])}"]
             + _stop(chain, lay, law, numerics)
             + ["thermo_style custom step time", "thermo 0", f"run {numerics.max_steps}"] + _report(chain, lay))
     return "\n".join(_header(chain, law, lay, numerics, inner) + [""] + body) + "\n"
