@@ -78,9 +78,8 @@ def _grid(h_min, e_dry, St_min, St_max, n):
     h_min, e_dry = finite("h_min", h_min), finite("e_dry", e_dry)
     check("h_min", h_min, 0 < h_min < 1, "in (0, 1)")
     check("e_dry", e_dry, 0 < e_dry <= 1, "in (0, 1]")
-    St_min, St_max, n = positive("St_min", St_min), positive("St_max", St_max), count("n", n)
+    St_min, St_max, n = positive("St_min", St_min), positive("St_max", St_max), count("n", n, 2, 100_000)
     check("St_max", St_max, St_max > St_min, f"> St_min = {St_min:g}")
-    check("n", n, 2 <= n <= 100_000, "in [2, 100000]")
     return h_min, e_dry, np.geomspace(St_min, St_max, n)
 
 

@@ -32,12 +32,13 @@ def positive(name, value, allow_inf=False) -> float:
     return value
 
 
-def count(name, value) -> int:
-    """A whole number >= 1 (an integral float is accepted)."""
+def count(name, value, lo=1, hi=None) -> int:
+    """A whole number >= ``lo`` (and <= ``hi`` if given; an integral float is accepted); one range
+    message for every value out of range."""
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer, float, np.floating)) \
             or not math.isfinite(float(value)) or not float(value).is_integer():
         raise TypeError(f"{name} = {value!r} is not a whole number")
-    check(name, value, value >= 1, ">= 1")
+    check(name, value, lo <= value and (hi is None or value <= hi), f">= {lo}" if hi is None else f"in [{lo}, {hi}]")
     return int(value)
 
 
