@@ -9,7 +9,7 @@ import pytest
 
 PKG = pathlib.Path(__file__).resolve().parents[1] / "src/stokescradle"
 LAYERS = [
-    ("settings", {"validate", "params", "jit", "layout", "state", "result"}),
+    ("settings", {"validate", "params", "jit", "layout", "state", "result", "regime"}),
     ("physics", {"system", "pairwise"}),
     ("solvers", {"integrate", "phases", "machine"}),
     ("API", {"runner", "outcome", "batch", "rk2", "scipy_stepper", "sequential", "soft", "models", "lammps"}),
@@ -20,7 +20,7 @@ LAYERS = [
     ("outputs", {"build", "docblocks", "render", "cli", "__main__"}),
 ]
 LEVEL = {m: i for i, (_, mods) in enumerate(LAYERS) for m in mods}
-STANDALONE = {"io", "render", "checktable", "scores", "validate", "result"}   # no package imports
+STANDALONE = {"io", "render", "checktable", "scores", "validate", "regime"}   # no package imports
 
 
 def _top(path):

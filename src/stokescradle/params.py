@@ -16,6 +16,8 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from .regime import Regime, report
+from .result import Result, SIResult
 from .validate import check, choice, count, finite, flag, number, positive
 
 
@@ -316,13 +318,22 @@ def _check_gaps(gaps, h_min, glued, velocities):
 
 @dataclass(frozen=True)
 class Physical:
-    """Spheres and liquid in SI units; :meth:`collision` gives the dimensionless groups.
+    """Spheres and liquid in SI units; :meth:`collision` gives the dimensionless groups,
+    :meth:`regime` where they stand against the paper's assumptions, :meth:`si` a result in SI units.
 
     radius, mass: of ONE sphere (m, kg); or density (kg/m3) instead of mass.  h12_0: combined
     1-2 film (m); hf23: combined final 2-3 film (m, default h12_0); h23_0: initial 2-3 gap (m,
     default d23 + hf23); viscosity mu (Pa s); v1_0 impact speed (m/s).  Rebound criteria, each
     optional: roughness h_b (m); Young's modulus E (Pa) and Poisson ratio nu (for h_e); glass
     transition pressure p_gt (Pa).  With several, the largest critical gap applies (§6.3).
+    sigma: surface tension (N/m), optional (None: unknown, Ca not checked).
+
+    Refused as impossible: a film (h12_0, hf23) not thinner than the radius; a density (given, or
+    mass over volume) outside [1.2, 23000] kg/m3, from air (the paper neglects the air, §2) to
+    osmium, the densest element: with a mass given this catches a radius typed in mm as metres
+    (12.7 for 0.0127 makes 7.6e-6 kg/m3); with a density given a radius 1000 times too large is a
+    possible sphere and is not caught.  A roughness h_b not below h12_0 (and, unless doublet, the
+    initial 2-3 gap) is refused by name: the pair would start in contact.
     """
 
     radius: float
@@ -340,6 +351,7 @@ class Physical:
     p_gt: float | None = None
     h_b: float | None = None
     doublet: bool = False
+    sigma: float | None = None
 
     def __post_init__(self):
         for k in ("radius", "viscosity", "h12_0", "v1_0"):
@@ -347,22 +359,48 @@ class Physical:
             check(k, v, v > 0, "> 0 (SI units)")
         if (self.mass is None) == (self.density is None):
             raise ValueError("mass/density: give exactly one of mass (kg, one sphere) or density (kg/m3)")
-        for k in ("mass", "density", "hf23", "h23_0", "E", "p_gt", "h_b"):
+        for k in ("mass", "density", "hf23", "h23_0", "E", "p_gt", "h_b", "sigma"):
             v = getattr(self, k)
             if v is not None:
                 check(k, v, finite(k, v) > 0, "> 0 (SI units)")
+        check("d23", self.d23, finite("d23", self.d23) >= 0, ">= 0 (SI units)")
         if (self.E is None) != (self.nu is None):
             raise ValueError("E/nu: give both Young's modulus E and Poisson ratio nu, or neither")
         if self.nu is not None:
-            check("nu", self.nu, -1 < self.nu < 0.5, "in (-1, 0.5)")
+            check("nu", self.nu, -1 < finite("nu", self.nu) < 0.5, "in (-1, 0.5)")
         if self.E is None and self.p_gt is None and self.h_b is None:
             raise ValueError("h_b/p_gt/E: give at least one rebound criterion (roughness h_b, "
                              "glass-transition pressure p_gt, or E and nu)")
+        self._check_sizes()
+
+    def _check_sizes(self):
+        """The refusals of the class docstring: sizes no sphere and film can have."""
+        for k in ("h12_0", "hf23"):
+            v = getattr(self, k)
+            if v is not None:
+                check(k, v, v < self.radius, f"< radius = {self.radius!r} m: a film thicker than the sphere")
+        rho = self.rho_s
+        if not 1.2 <= rho <= 23000.0:
+            name = "density" if self.density is not None else "radius/mass: the density mass / (4/3 pi radius^3)"
+            raise ValueError(f"{name} = {rho:.3g} kg/m3 is out of range: it must be in [1.2, 23000] (air to "
+                             "osmium; radius in m, mass in kg, density in kg/m3: a radius typed in mm?)")
+        if self.h_b is not None:
+            check("h_b", self.h_b, self.h_b < self.h12_0, f"< h12_0 = {self.h12_0!r} m: the 1-2 pair would "
+                  "start in contact")
+            gap = self.h23_0 if self.h23_0 is not None else self.d23 + (self.hf23 or self.h12_0)
+            if not self.doublet:
+                check("h_b", self.h_b, self.h_b < gap, f"< the initial 2-3 gap {gap!r} m (h23_0, or d23 + "
+                      "hf23): the 2-3 pair would start in contact (or give doublet)")
 
     # reduced quantities of a pair of equal spheres (§4)
     @property
     def a(self) -> float:
         return self.radius / 2.0
+
+    @property
+    def rho_s(self) -> float:
+        """The solid density (kg/m3): given, or the mass over the sphere's volume."""
+        return self.density if self.density is not None else self.mass / (4.0 / 3.0 * math.pi * self.radius ** 3)
 
     @property
     def m(self) -> float:
@@ -415,6 +453,25 @@ class Physical:
     def at_St(self, St: float) -> "Physical":
         """The same spheres and liquid with v1_0 chosen so that the Stokes number is ``St``."""
         return replace(self, v1_0=self.v1_0 * St / self.St)
+
+    def regime(self, warn: bool = True) -> Regime:
+        """The paper's groups for these spheres and liquid (:mod:`stokescradle.regime`); with
+        ``warn``, a :class:`stokescradle.regime.RegimeWarning` for each assumption that fails."""
+        r = report(self)
+        if flag("warn", warn):
+            r.warn(stacklevel=2)
+        return r
+
+    def si(self, result) -> SIResult:
+        """``result`` (of this set's :meth:`collision`) in SI units: lengths on h12_0 (m), speeds
+        on v1_0 (m/s), times on h12_0 / v1_0 (s), the scales of §4.  A result of another set
+        (another St) is refused."""
+        St = getattr(getattr(result, "params", None), "St", None)
+        if not isinstance(result, Result) or St is None:
+            raise TypeError(f"result = {result!r} is not a stokescradle Result of a simulation")
+        check("result", f"a run at St = {St!r}", math.isclose(St, self.St, rel_tol=1e-9),
+              f"a run of this Physical (St = {self.St!r}): convert a result with the set that made it")
+        return SIResult(result, length=self.h12_0, speed=self.v1_0)
 
 
 _SS = dict(radius=0.0127, mass=2 * 0.0336, e_dry=0.90, E=1.93e11, nu=0.35)

@@ -16,7 +16,8 @@ FS; ``undetermined`` a run that a limit stopped first (``reason`` says which).
 
 e_p (5.1) is the final separation speed of pair p over the velocity scale V (the first pair's
 initial closing speed with the default velocities), 0 for a pair that ends together; e12, e23 and
-e12_s are the paper's names for three spheres.
+e12_s are the paper's names for three spheres.  :meth:`Result.words` gives the outcome in words,
+:class:`SIResult` a result in SI units (made by :meth:`stokescradle.params.Physical.si`).
 """
 from __future__ import annotations
 
@@ -26,7 +27,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .state import KINDS
+from .validate import choice
+
 LABELS3 = {(False, False): "FA", (False, True): "NC", (True, False): "RNC", (True, True): "FS"}
+NAMES3 = {"FA": "full agglomeration", "NC": "Newton's cradle", "RNC": "reverse Newton's cradle",
+          "FS": "full separation"}
 
 
 def pair_names(N: int) -> tuple:
@@ -63,6 +69,27 @@ def label(certified: bool, separated, full_sep: bool) -> str:
         joint = "" if len(separated) + 1 <= 9 else ","
         out = "|".join(joint.join(str(i) for i in g) for g in partition(separated))
     return "FS/" + out if full_sep and out != "FS" else out
+
+
+def _and(items) -> str:
+    items = [str(i) for i in items]
+    return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1]
+
+
+def describe(groups) -> str:
+    """The agglomerates ``groups`` (:func:`partition`) in words, runs of lone spheres merged:
+    ((1, 2), (3,)) is "spheres 1 and 2 together, 3 apart"."""
+    parts, alone = [], []
+    for g in tuple(groups) + ((),):
+        if len(g) == 1:
+            alone.extend(g)
+            continue
+        if alone:
+            parts.append(_and(alone) + " apart")
+            alone = []
+        if g:
+            parts.append(_and(g) + " together")
+    return "spheres " + ", ".join(parts)
 
 
 def sphere_velocities(v, masses, u0):
@@ -117,8 +144,20 @@ class Result:
         return pair_names(len(self.e) + 1)
 
     def first(self, pair: str, kind: str) -> float:
-        """Time of the first event of this pair (a name of :attr:`pairs`) and kind (nan if none)."""
+        """Time of the first event of this pair (a name of :attr:`pairs`) and kind (touch,
+        separate, contact or release; nan if none)."""
+        choice("pair", pair, self.pairs)
+        choice("kind", kind, KINDS)
         return next((t for t, p, k in self.events if p == pair and k == kind), math.nan)
+
+    def words(self) -> str:
+        """The outcome with its meaning: "NC (Newton's cradle: spheres 1 and 2 together, 3 apart)"."""
+        if self.outcome == "undetermined":
+            return f"undetermined (the limit {self.reason} came before a certain end)"
+        name = NAMES3.get(self.outcome.removeprefix("FS/"), "") if len(self.e) == 2 else ""
+        if self.outcome.startswith("FS/"):
+            name = (name + " " if name else "") + "after a full separation"
+        return f"{self.outcome} ({name + ': ' if name else ''}{describe(self.partition)})"
 
     e12 = property(lambda self: self.e[0])
     e23 = property(lambda self: self.e[1])
@@ -136,3 +175,37 @@ class Result:
         if len(self.e) == 2:
             out.update(e12=self.e12, e23=self.e23, e12_s=self.e12_s)
         return out
+
+
+@dataclass(frozen=True)
+class SIResult:
+    """A :class:`Result` (``result``, dimensionless, §4) in SI units: ``length`` (m) and ``speed``
+    (m/s) are the scales h12_0 and v1_0, ``time`` = length / speed (s).  ``t`` (s), ``h`` (m),
+    ``v`` (m/s): the trajectory; ``velocities``: final sphere velocities (m/s); ``separation_speeds``:
+    e of each pair times v1_0 (m/s); ``events``: (t in s, pair, kind); :meth:`first` in s."""
+
+    result: Result
+    length: float
+    speed: float
+
+    time = property(lambda self: self.length / self.speed)
+    t = property(lambda self: self.result.t * self.time)
+    h = property(lambda self: self.result.h * self.length)
+    v = property(lambda self: self.result.v * self.speed)
+    t_end = property(lambda self: self.result.t_end * self.time)
+    velocities = property(lambda self: tuple(u * self.speed for u in self.result.velocities))
+    separation_speeds = property(lambda self: tuple(e * self.speed for e in self.result.e))
+    events = property(lambda self: tuple((t * self.time, p, k) for t, p, k in self.result.events))
+
+    def first(self, pair: str, kind: str) -> float:
+        """:meth:`Result.first` in seconds."""
+        return self.result.first(pair, kind) * self.time
+
+    def summary(self) -> dict:
+        """The SI numbers of a run: scales, end time, final velocities and separation speeds, and
+        each pair's first contact and first separation (s; nan: none)."""
+        first = {kind: {p: self.first(p, kind) for p in self.result.pairs} for kind in ("contact", "separate")}
+        return dict(length_scale_m=self.length, speed_scale_m_s=self.speed, time_scale_s=self.time,
+                    t_end_s=self.t_end, velocities_m_s=list(self.velocities),
+                    separation_speeds_m_s=list(self.separation_speeds),
+                    first_contact_s=first["contact"], first_separation_s=first["separate"])
