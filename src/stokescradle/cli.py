@@ -7,18 +7,22 @@ A preset:       simulate --preset fig17-chrome --St 3   (presets: stokescradle.P
 For DEM codes:  table --h-min 0.05 --e-dry 0.9 --out wet_restitution.csv
 LAMMPS plugin:  lammps build [--force]   (prints the path of pair_style wet/davis's library)
 LAMMPS input:   lammps deck --St 8 --h-min 0.05 --e-dry 0.9 [--N 5 --radii 1,0.5,... --law stock] --out in.wet
-Bad input prints one line naming the parameter and exits with status 2.
+SI output:      simulate --preset fig17-chrome --St 3 --si   (times in s, velocities in m/s, the regime)
+Bad input prints one line naming the parameter and exits with status 2.  With SI input each
+assumption of the paper that fails (stokescradle.regime) is one "warning:" line on stderr.  When
+the reader of stdout closes it (``... --json | head``) the command ends quietly with status 141,
+as a shell reports a tool ended by SIGPIPE.
 """
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
-from dataclasses import replace
+from dataclasses import asdict, replace
 
-from .models import run_model
-from .outcome import run
-from .params import PRESETS, Collision, Physical, Settings
+from .outcome import simulate
+from .params import PRESETS, Physical
 from .validate import positive
 
 #: option: help (dimensionless groups of §4; lengths on h12_0, speeds on v1_0)
@@ -38,6 +42,7 @@ _SI = {
     "viscosity": "liquid viscosity, Pa s", "h12_0": "combined 1-2 film (initial 1-2 gap), m",
     "v1_0": "impact speed of sphere 1, m/s", "E": "Young's modulus, Pa", "nu": "Poisson ratio",
     "p_gt": "glass-transition pressure, Pa", "h_b": "roughness height, m",
+    "sigma": "surface tension, N/m (optional: then Ca is checked, §6.1)",
 }
 _SI_GAPS = {"si_hf23": "combined 2-3 film, m", "si_h23_0": "initial 2-3 gap, m", "si_d23": "2-3 air gap, m"}
 
@@ -74,7 +79,11 @@ def _parser():
                      help="stop at this dimensionless time (> 0, default inf: run to a certified end)")
     out = s.add_argument_group("output")
     out.add_argument("--json", action="store_true", help="print JSON")
-    out.add_argument("--arrays", action="store_true", help="include t, h12, h23, v12, v23 in the JSON")
+    out.add_argument("--arrays", action="store_true", help="include t, h12, h23, v12, v23 in the JSON "
+                     "(--model exact only: the others record no trajectory)")
+    out.add_argument("--si", action="store_true", help="SI input only: also print the contact and separation "
+                     "times (s), final velocities (m/s) and the regime report (St, Ca, h/a, t_h/t_s, "
+                     "rebound lengths)")
     num.add_argument("--model", choices=("exact", "sequential", "soft"), default="exact",
                      help="the exact model (default), or an approximation to compare: sequential binary "
                           "collisions, or the soft-sphere DEM model")
@@ -185,35 +194,88 @@ def _deck(a) -> int:
     return 0
 
 
-def _physical(a, si, si_extra) -> Physical:
+def _physical(a):
+    """The SI set of the options (a preset and its overrides, or SI parameters), None for
+    dimensionless input; every missing or conflicting option named."""
+    si = {k: getattr(a, k) for k in _SI if getattr(a, k) is not None}
+    si.update({k[3:]: getattr(a, k) for k in _SI_GAPS if getattr(a, k) is not None})
+    if not (a.preset or si):
+        return None
     dimless = [_opt(k) for k in _DIMLESS if k not in ("St", "e_dry") and getattr(a, k) is not None]
     if dimless:
         raise ValueError(f"{', '.join(dimless)}: dimensionless options cannot be combined with --preset or SI "
                          "parameters (give the SI ones: --h-b, --p-gt, --E/--nu, --si-hf23, --si-d23, --si-h23-0)")
-    if a.preset:
-        changes = dict(si, **si_extra)
-        if a.e_dry is not None:
-            changes["e_dry"] = a.e_dry
-        if a.doublet:
-            changes["doublet"] = True
-        phys = replace(PRESETS[a.preset], **changes)
-    else:
-        phys = Physical(**si, **si_extra, e_dry=a.e_dry if a.e_dry is not None else 1.0, doublet=a.doublet)
-    if a.St is not None:
-        phys = phys.at_St(positive("St", a.St))
-    return phys
+    missing = [] if a.preset else [_opt(k) for k in ("radius", "viscosity", "h12_0") if getattr(a, k) is None]
+    if missing:
+        raise ValueError(f"{', '.join(missing)}: missing: SI input needs --radius (m), --viscosity (Pa s) and "
+                         "--h12-0 (m), with --mass (kg) or --density (kg/m^3) and a rebound criterion")
+    if (a.St is None) == (a.v1_0 is None):
+        raise ValueError("St/v1_0: give one of --St (the impact speed that makes it) or --v1-0 (m/s) with SI "
+                         "input or a preset (a preset's own v1_0 is a placeholder)")
+    if a.e_dry is not None:
+        si["e_dry"] = a.e_dry
+    if a.doublet:
+        si["doublet"] = True
+    phys = replace(PRESETS[a.preset], **si) if a.preset else Physical(**si)
+    return phys.at_St(positive("St", a.St)) if a.St is not None else phys
 
 
-def _collision(a) -> Collision:
-    si = {k: getattr(a, k) for k in _SI if getattr(a, k) is not None}
-    si_extra = {k[3:]: getattr(a, k) for k in _SI_GAPS if getattr(a, k) is not None}
-    if a.preset or si or si_extra:
-        c = _physical(a, si, si_extra).collision()
-        return replace(c, rebound=a.rebound) if a.rebound else c
+def _keywords(a, phys) -> dict:
+    """The collision's keywords of :func:`stokescradle.simulate`."""
+    if phys is not None:
+        kw = asdict(phys.collision())
+        return dict(kw, rebound=a.rebound) if a.rebound else kw
     kw = {k: getattr(a, k) for k in _DIMLESS if getattr(a, k) is not None}
     if "St" not in kw:
         raise ValueError("St: give --St (> 0), or SI parameters / --preset")
-    return Collision(doublet=a.doublet, rebound=a.rebound or "single", **kw)
+    return dict(kw, doublet=a.doublet, rebound=a.rebound or "single")
+
+
+def _simulate(a) -> int:
+    """One collision through :func:`stokescradle.simulate` (its validation, for every option and
+    model), printed; the regime's warnings (SI input) on stderr."""
+    phys = _physical(a)
+    if a.si and phys is None:
+        raise ValueError("--si: SI output needs SI input (SI parameters or --preset)")
+    if a.arrays and a.model != "exact":
+        raise ValueError(f"--arrays: model {a.model!r} records no trajectory (--arrays is for --model exact)")
+    r = simulate(**_keywords(a, phys), rtol=a.rtol, atol=a.atol, t_max=a.t_max, method=a.method, model=a.model,
+                 record=a.arrays)
+    regime = None if phys is None else phys.regime(warn=False)
+    for text in () if regime is None else regime.failures:
+        print(f"warning: {text}", file=sys.stderr)
+    c = r.params
+    out = dict(r.summary(), St=c.St, h_min=c.h_min, Pg=c.Pg, c_e=c.c_e, e_dry=c.e_dry,
+               hf23=c.hf23, d23=c.d23, h23_0=c.h23_0, doublet=c.doublet)
+    if a.arrays:
+        out.update(t=r.t.tolist(), h12=r.h12.tolist(), h23=r.h23.tolist(), v12=r.v12.tolist(),
+                   v23=r.v23.tolist())
+    if a.si:
+        out.update(si=phys.si(r).summary(), regime=regime.summary())
+    if a.json:
+        print(json.dumps(_finite_or_null(out), indent=1, allow_nan=False))
+    else:
+        print("\n".join(_text(r, phys.si(r) if a.si else None, regime)))
+    return 0
+
+
+def _text(r, si, regime) -> list:
+    """The text output: the outcome in words, the groups given, e and contacts; with ``si`` the SI
+    times and speeds and the regime report."""
+    c = r.params
+    given = ", ".join(f"{k} = {getattr(c, k):.6g}" for k in ("St", "h_min", "Pg", "c_e", "e_dry")
+                      if getattr(c, k) is not None)
+    lines = [r.words(), f"{given}; e12 = {r.e12:.10g}, e23 = {r.e23:.10g}, e12_s = {r.e12_s:.10g}, "
+                        f"contacts = {r.n_contacts}"]
+    if si is not None:
+        s = si.summary()
+        for key, name in (("first_contact_s", "first contact"), ("first_separation_s", "first separation")):
+            lines.append(f"{name}: " + ", ".join(f"{p} " + ("never" if t != t else f"at {t:.6g} s")
+                                                 for p, t in s[key].items()))
+        lines.append("final velocities: " + ", ".join(f"{u:.6g}" for u in s["velocities_m_s"]) + " m/s; "
+                     f"end at {s['t_end_s']:.6g} s (time scale h12_0/v1_0 = {s['time_scale_s']:.6g} s)")
+        lines += ["regime: " + line for line in regime.lines()]
+    return lines
 
 
 def _finite_or_null(obj):
@@ -227,28 +289,22 @@ def _finite_or_null(obj):
     return obj
 
 
+def _closed_pipe() -> int:
+    """The reader of stdout went away (``... | head``): end quietly with the shell's status for
+    SIGPIPE, 128 + 13, as the tools of a pipe do; stdout goes to devnull so that Python's exit
+    flush finds nothing to complain about."""
+    os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+    return 141
+
+
 def main(argv=None) -> int:
     a = _parser().parse_args(argv)
     try:
-        if a.command == "table":
-            return _table(a)
-        if a.command == "lammps":
-            return _lammps(a)
-        c = _collision(a)
-        s = Settings(rtol=a.rtol, atol=a.atol, t_max=a.t_max, method=a.method)
-        r = (run(c.chain(), s, record=a.arrays, params=c) if a.model == "exact"
-             else run_model(c.chain(), s, a.model, params=c))
+        code = _table(a) if a.command == "table" else _lammps(a) if a.command == "lammps" else _simulate(a)
+        sys.stdout.flush()
+        return code
+    except BrokenPipeError:
+        return _closed_pipe()
     except (ValueError, TypeError, OSError) as err:
         print(f"error: {err}", file=sys.stderr)
         return 2
-    out = dict(r.summary(), St=c.St, h_min=c.h_min, Pg=c.Pg, c_e=c.c_e, e_dry=c.e_dry,
-               hf23=c.hf23, d23=c.d23, h23_0=c.h23_0, doublet=c.doublet)
-    if a.arrays:
-        out.update(t=r.t.tolist(), h12=r.h12.tolist(), h23=r.h23.tolist(), v12=r.v12.tolist(),
-                   v23=r.v23.tolist())
-    if a.json:
-        print(json.dumps(_finite_or_null(out), indent=1, allow_nan=False))
-    else:
-        print(f"{r.outcome}  e12={r.e12:.10g}  e23={r.e23:.10g}  e12_s={r.e12_s:.10g}  "
-              f"contacts={r.n_contacts}")
-    return 0
