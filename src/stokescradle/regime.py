@@ -11,7 +11,7 @@ the reduced radius of a pair (§4), ``h`` the gap between the solid surfaces.
   is then more than a tenth of the viscous one, which the model leaves out (§6.1's water example,
   Ca about 4, is "perhaps not dominant").  Near St_s the rebound is slow and Ca smaller still
   (§6.1); that is not checked.  Without a surface tension (``sigma`` None) there is no check.
-* h/a for each film, h12_0 and hf23 (§2: films thin against the spheres, the lubrication limit
+* h/a for each film, h12_0 and hf23 if given (§2: films thin against the spheres, the lubrication limit
   of (2.2)); it fails above THIN_MAX = 0.1.
 * t_h / t_s (§6.4): the Hertzian contact time t_h = (rho_s**2 theta**2 / v_r)**(1/5) a
   (theta = 2 (1 - nu**2) / (pi E), rho_s the solid density) against the soft-sphere time
@@ -95,7 +95,7 @@ def report(ph) -> Regime:
     """The :class:`Regime` of a validated Physical ``ph`` (warns nothing: :meth:`Regime.warn` does)."""
     v, a = ph.v1_0, ph.a
     Ca = None if ph.sigma is None else 3.0 * ph.viscosity * a * v / (ph.sigma * ph.h12_0)
-    films = {"h12_0": ph.h12_0, "hf23": ph.hf23 if ph.hf23 is not None else ph.h12_0}
+    films = {"h12_0": ph.h12_0} if ph.hf23 is None else {"h12_0": ph.h12_0, "hf23": ph.hf23}
     h_over_a = {k: h / a for k, h in films.items()}
     t_h = None
     if ph.E is not None:
