@@ -121,3 +121,17 @@ def test_a_closed_pipe_ends_quietly_with_141():
     err = p.stderr.read().decode()
     assert p.wait(timeout=300) == 141
     assert [line for line in err.splitlines() if not line.startswith("stokescradle: compiling")] == []
+
+
+def test_the_readme_si_example_is_what_the_command_prints(capsys):
+    """README's SI example, run: its stdout lines, then its warning lines (stderr)."""
+    import pathlib
+    import shlex
+    text = (pathlib.Path(__file__).resolve().parents[1] / "README.md").read_text()
+    block = text.split("$ python -m stokescradle ", 1)[1].split("```", 1)[0]
+    command, shown = block.split("\n", 2)[:2], block.split("\n", 2)[2]
+    args = shlex.split((command[0].rstrip("\\") + command[1]).split("#")[0])
+    code, out, err = _main(capsys, *args)
+    lines = shown.strip("\n").splitlines()
+    assert code == 0 and out.splitlines() == [x for x in lines if not x.startswith("warning:")]
+    assert err == [x for x in lines if x.startswith("warning:")] and len(err) == 1
