@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import sys
 from dataclasses import asdict, replace
@@ -250,12 +251,13 @@ def _simulate(a) -> int:
     if a.arrays:
         out.update(t=r.t.tolist(), h12=r.h12.tolist(), h23=r.h23.tolist(), v12=r.v12.tolist(),
                    v23=r.v23.tolist())
-    if a.si:
-        out.update(si=phys.si(r).summary(), regime=regime.summary())
+    si = phys.si(r) if a.si else None
+    if si is not None:
+        out.update(si=si.summary(), regime=regime.summary())
     if a.json:
         print(json.dumps(_finite_or_null(out), indent=1, allow_nan=False))
     else:
-        print("\n".join(_text(r, phys.si(r) if a.si else None, regime)))
+        print("\n".join(_text(r, si, regime)))
     return 0
 
 
@@ -270,7 +272,7 @@ def _text(r, si, regime) -> list:
     if si is not None:
         s = si.summary()
         for key, name in (("first_contact_s", "first contact"), ("first_separation_s", "first separation")):
-            lines.append(f"{name}: " + ", ".join(f"{p} " + ("never" if t != t else f"at {t:.6g} s")
+            lines.append(f"{name}: " + ", ".join(f"{p} " + ("never" if math.isnan(t) else f"at {t:.6g} s")
                                                  for p, t in s[key].items()))
         lines.append("final velocities: " + ", ".join(f"{u:.6g}" for u in s["velocities_m_s"]) + " m/s; "
                      f"end at {s['t_end_s']:.6g} s (time scale h12_0/v1_0 = {s['time_scale_s']:.6g} s)")
