@@ -15,7 +15,11 @@ load_yaml("config/config.yaml")
 configfile: "config/config.yaml"
 
 
+# JSON Schema's "number" admits .inf and .nan, and it cannot relate one key to another: before
+# and after the schema, the package's own checks refuse both, naming the key path.
+refuse_config(config_check.non_finite, config)
 validate(config, "workflow/schemas/config.schema.yaml")
+refuse_config(config_check.check_scenes, config)
 
 
 report: "workflow/report/workflow.rst"

@@ -1,12 +1,16 @@
 """The workflow's config schemas are strict: every typo of a key stops validation naming the key,
 and a kind of figure without a key it needs is refused before anything runs."""
 import copy
+import os
 import pathlib
+import subprocess
 
 import pytest
 import yaml
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
+
+from stokescradle import config_check
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 CONFIG = yaml.safe_load((ROOT / "config/config.yaml").read_text())
@@ -75,3 +79,77 @@ def test_every_config_key_is_documented():
         walk(e)
     missing = sorted(k for k in keys if f"`{k}`" not in doc)
     assert not missing, f"config/README.md does not document {missing}"
+
+
+# What the schema cannot say (stokescradle.config_check): finite numbers, and scenes the package's
+# Collision accepts, each refused by its key path.
+
+def test_the_shipped_config_is_finite_and_every_scene_a_valid_collision():
+    config_check.non_finite(CONFIG)
+    config_check.non_finite(NUMBERS, "config/paper_numbers.yaml")
+    config_check.check_scenes(CONFIG)
+
+
+def _edited(yaml_text):
+    """The shipped config with ``yaml_text`` (a YAML mapping, as a user would type it) merged in."""
+    cfg = copy.deepcopy(CONFIG)
+
+    def merge(d, new):
+        for k, v in new.items():
+            if isinstance(v, dict) and isinstance(d.get(k), dict):
+                merge(d[k], v)
+            else:
+                d[k] = v
+    merge(cfg, yaml.safe_load(yaml_text))
+    return cfg
+
+
+@pytest.mark.parametrize("text, message", [
+    ("figures: {fig05: {St: {start: 1.0, stop: .inf, num: 45}}}",
+     "figures.fig05.St.stop = inf is out of range: figures.fig05.St.stop must be finite"),
+    ("figures: {fig07: {curves: [{h_min: .nan, label: a}]}}", "figures.fig07.curves[0].h_min = nan"),
+    ("solver: {rtol: 1.0e-10, atol: -.inf, v_rest: 1.0e-4}", "solver.atol = -inf"),
+])
+def test_a_non_finite_number_is_refused_by_its_key_path(text, message):
+    with pytest.raises(ValueError) as err:
+        config_check.non_finite(_edited(text))
+    assert str(err.value).startswith(message)
+
+
+@pytest.mark.parametrize("text, message", [
+    # h_min above the 2-3 film, no air gap: the 2-3 pair would start in contact
+    ("figures: {fig04: {scenes: [{St: 4.0, h_min: 0.05, e_dry: 1.0, hf23: 0.04}]}}",
+     "figures.fig04.scenes[0] at St = 4.0: d23 + hf23 = 0.04 is out of range: d23 + hf23 must be > h_min = 0.05"),
+    # a map's other axis running h_min past the 1-2 film (h_min < 1)
+    ("figures: {fig08: {y: {name: h_min, start: 0.01, stop: 1.2, num: 11}}}",
+     "figures.fig08.scene at St = 2.0, h_min = 1.081 (figures.fig08.y): h_min = 1.081 is out of range: "
+     "h_min must be in (0, 1)"),
+    # ... or hf23 below h_min on a line of the map
+    ("figures: {fig14: {y: {name: hf23, start: 0.01, stop: 2.0, num: 5}}}",
+     "figures.fig14.scene at St = 3.0, hf23 = 0.01 (figures.fig14.y): d23 + hf23 = 0.01"),
+    # St from the figure's grid
+    ("figures: {fig05: {St: {start: -1.0, stop: 12.0, num: 45}}}",
+     "figures.fig05.scene + curves[0] at St = -1.0: St = -1.0 is out of range"),
+    ("figures: {fig03: {scenes: [{h_min: 0.05, e_dry: 1.0, hf23: 1.0}]}}", "figures.fig03.scenes[0].St: missing"),
+    ("figures: {fig07: {scene: {e_dry: 1.0, hf23: 1.0, h23_0: 0.004}}}",
+     "figures.fig07.scene + curves[0] at St = 1.0: h23_0 = 0.004 is out of range: h23_0 must be > h_min = 0.005"),
+    ("lammps: {mpi: {St: 7.0, h_min: 0.05, e_dry: 0.9, d23: 0.0, hf23: 0.05}}", "lammps.mpi at St = 7.0: d23 + hf23"),
+    # a LAMMPS map point (on its figure's scene, whose y is h_min) at no roughness
+    ("lammps: {maps: {fig08: {St: [3.0, 5.0], y: [0.0, 0.05]}}}",
+     "lammps.maps.fig08 at St = 3.0, h_min = 0.0 (lammps.maps.fig08.y): h_min = 0.0 is out of range"),
+])
+def test_a_scene_the_package_would_refuse_at_run_time_is_refused_by_its_key_path(text, message):
+    cfg = _edited(text)
+    validate(copy.deepcopy(cfg), SCHEMA)             # the schema alone lets it through
+    with pytest.raises(ValueError) as err:
+        config_check.check_scenes(cfg)
+    assert str(err.value).startswith(message)
+
+
+def test_snakemake_n_refuses_an_infinite_grid_end_naming_the_key(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("figures: {fig05: {St: {start: 1.0, stop: .inf, num: 45}}}\n")
+    run = subprocess.run(["snakemake", "-n", "--configfile", str(bad)], cwd=ROOT, capture_output=True, text=True,
+                         env=dict(os.environ, PYTHONPATH=str(ROOT / "src")))
+    assert run.returncode != 0
+    assert "figures.fig05.St.stop = inf is out of range" in run.stdout + run.stderr

@@ -14,7 +14,7 @@ LAYERS = [
     ("solvers", {"integrate", "phases", "machine"}),
     ("API", {"runner", "outcome", "batch", "rk2", "scipy_stepper", "sequential", "soft", "models", "lammps"}),
     ("sweeps", {"sweep"}),
-    ("tables", {"scenes", "figures", "closed_tables", "check", "checktable", "precision", "compare", "dem_table", "scores",
+    ("tables", {"scenes", "config_check", "figures", "closed_tables", "check", "checktable", "precision", "compare", "dem_table", "scores",
                 "chains"}),
     ("plots", {"plotting", "plot_chains", "plot_lammps"}),
     ("outputs", {"build", "docblocks", "render", "cli", "__main__"}),

@@ -2,6 +2,7 @@
 # round-robin over `paper_check.chunks` jobs, gathered into one table); the gather fails the run
 # when a verdict differs from its `expect`.
 PAPER_NUMBERS = load_yaml("config/paper_numbers.yaml")
+refuse_config(config_check.non_finite, PAPER_NUMBERS, "config/paper_numbers.yaml")
 validate({"entries": PAPER_NUMBERS}, "../schemas/paper_numbers.schema.yaml")
 CHECK_CHUNKS = int(config["paper_check"]["chunks"])
 

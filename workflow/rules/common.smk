@@ -24,6 +24,15 @@ def load_yaml(path):
         ) from None
 
 
+def refuse_config(check, *args):
+    """A config check of the package (stokescradle.config_check): its one-line error, which
+    starts with the key path, stops the run before anything runs."""
+    try:
+        check(*args)
+    except ValueError as err:
+        raise WorkflowError(str(err)) from None
+
+
 PACKAGE = Path("src/stokescradle")
 
 
@@ -72,6 +81,7 @@ def package_sources(*modules):
 
 
 # The figures' rules (figures.smk): which tables module and which inputs each one has.
+from stokescradle import config_check
 from stokescradle.closed_tables import KINDS as CLOSED_KINDS
 
 

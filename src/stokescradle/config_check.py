@@ -1,0 +1,85 @@
+"""What the workflow config's schema cannot say, checked before anything runs (``snakemake -n``):
+every number finite (JSON Schema's ``number`` admits YAML's ``.inf`` and ``.nan``), and every
+scene a collision the package accepts, by building the package's own validated
+:class:`stokescradle.params.Collision` for each point it will run, so the config and a run obey one
+contract.  Each error is one line that starts with the key path (``figures.fig05.St.stop``)."""
+from __future__ import annotations
+
+import math
+
+from .params import Collision, resolve_Pg
+from .scenes import grid, scene_kwargs
+from .validate import finite
+
+SOLVER_KEYS = ("rtol", "atol", "v_rest")
+
+
+def non_finite(obj, path="config"):
+    """Refuse the first infinite or nan number anywhere in ``obj`` (a loaded YAML document), by
+    its key path."""
+    if isinstance(obj, dict):
+        for k, v in obj.items():
+            non_finite(v, k if path == "config" else f"{path}.{k}")
+    elif isinstance(obj, list):
+        for i, v in enumerate(obj):
+            non_finite(v, f"{path}[{i}]")
+    elif isinstance(obj, float) and not math.isfinite(obj):
+        finite(path, obj)
+
+
+def collisions(path, scene, solver, St=None, y_name=None, ys=(None,), y_path=None):
+    """Build the Collision of ``scene`` at every St of ``St`` (None: the scene's own St) and every
+    value of the map's other parameter ``y_name`` in ``ys``, as the run will; the first one
+    refused is named by ``path`` and the point, with Collision's own message."""
+    if St is None:
+        if "St" not in scene:
+            raise ValueError(f"{path}.St: missing: a scene of this kind gives its Stokes number St (> 0)")
+        St = [scene["St"]]
+    kw = {k: v for k, v in scene_kwargs(scene, solver).items() if k not in SOLVER_KEYS}
+    for s in St:
+        for y in ys:
+            point = dict(kw, St=float(s)) if y_name is None else dict(kw, St=float(s), **{y_name: float(y)})
+            try:
+                Collision(**resolve_Pg(point, point["St"]))
+            except (TypeError, ValueError) as err:
+                at = f"St = {float(s)!r}" + ("" if y_name is None else f", {y_name} = {float(y)!r} ({y_path})")
+                raise ValueError(f"{path} at {at}: {err}") from None
+
+
+def _figure(name, f, solver):
+    """The collisions of one paper figure (the simulated kinds; the closed kinds' values are
+    bounded by the schema)."""
+    where = f"figures.{name}"
+    if f["kind"] == "gaptime":
+        for i, sc in enumerate(f["scenes"]):
+            collisions(f"{where}.scenes[{i}]", sc, solver)
+    elif f["kind"] == "restitution":
+        shared = f"{where}.scene + " if "scene" in f else f"{where}."
+        for i, curve in enumerate(f["curves"]):
+            collisions(f"{shared}curves[{i}]", dict(f.get("scene", {}), **curve), solver, grid(f["St"]))
+    elif f["kind"] == "map":
+        collisions(f"{where}.scene", f["scene"], solver, grid(f["St"]), f["y"]["name"], grid(f["y"]),
+                   f"{where}.y")
+
+
+def _lammps(cfg, figures, solver):
+    """The collisions of the LAMMPS study: its line, its coarse map points (each on its figure's
+    scene), the pair and convergence runs, the MPI scene."""
+    ln = cfg["line"]
+    collisions("lammps.line", ln["scene"], solver, ln["St"])
+    for fig, m in cfg["maps"].items():
+        f = figures[fig]
+        collisions(f"lammps.maps.{fig}", f["scene"], solver, m["St"], f["y"]["name"], m["y"], f"lammps.maps.{fig}.y")
+    pair = cfg["pair"]
+    collisions("lammps.pair", dict(h_min=pair["h_min"], e_dry=pair["e_dry"]), solver, pair["St"])
+    cv = cfg["convergence"]
+    collisions("lammps.convergence", dict(h_min=cv["h_min"], e_dry=cv["e_dry"]), solver, [cv["St"]])
+    collisions("lammps.mpi", cfg["mpi"], solver)
+
+
+def check_scenes(config):
+    """Every scene of a schema-valid config (figures, the LAMMPS study) as the package's Collision."""
+    solver = config["solver"]
+    for name, f in config["figures"].items():
+        _figure(name, f, solver)
+    _lammps(config["lammps"], config["figures"], solver)
