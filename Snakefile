@@ -65,3 +65,4 @@ rule all:
             ext=["csv", "pdf"],
         ),
         expand("figures/notebooks/{name}.html", name=[p.stem for p in NOTEBOOKS]),
+        "figures/logs/notebook_values.txt",

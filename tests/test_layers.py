@@ -17,10 +17,10 @@ LAYERS = [
     ("tables", {"scenes", "config_check", "figures", "closed_tables", "check", "checktable", "precision", "compare", "dem_table", "scores",
                 "chains"}),
     ("plots", {"plotting", "plot_chains", "plot_lammps"}),
-    ("outputs", {"build", "docblocks", "render", "cli", "__main__"}),
+    ("outputs", {"build", "docblocks", "render", "notebook_reads", "cli", "__main__"}),
 ]
 LEVEL = {m: i for i, (_, mods) in enumerate(LAYERS) for m in mods}
-STANDALONE = {"io", "render", "checktable", "scores", "validate", "result"}   # no package imports
+STANDALONE = {"io", "render", "notebook_reads", "checktable", "scores", "validate", "result"}   # no package imports
 
 
 def _top(path):

@@ -1,6 +1,18 @@
 # Every literate notebook, executed top to bottom (a failing cell fails the run, each cell within
-# the time limit) and rendered to HTML for the report.
+# the time limit) and rendered to HTML for the report. A notebook's inputs are the tables its source
+# reads (stokescradle.notebook_reads: its read_table / read_figure calls), so a table's change
+# reruns only the notebooks that draw it, and one notebook asked for builds only what it reads.
+from stokescradle import notebook_reads
+
 NOTEBOOKS = sorted(Path("workflow/notebooks").glob("*.py"))
+
+
+def notebook_tables(wc):
+    path = f"workflow/notebooks/{wc.name}.py"
+    try:
+        return notebook_reads.reads(Path(path).read_text(), path)
+    except ValueError as err:
+        raise WorkflowError(str(err)) from None
 
 
 rule notebook:
@@ -9,20 +21,7 @@ rule notebook:
         notebook="workflow/notebooks/{name}.py",
         compiled=rules.compile.output[0],
         package=sorted(str(p) for p in PACKAGE.rglob("*.py")),  # a notebook may call any of it
-        tables=expand("figures/{fig}.csv", fig=FIGS),
-        studies=expand("figures/{study}.csv", study=("work_precision", "stability")),
-        check="figures/paper_check.csv",
-        beyond="figures/pairwise_models.csv",
-        lammps=expand(
-            "figures/{study}.{ext}",
-            study=("lammps", "lammps_gas"),
-            ext=("csv", "json"),
-        ),
-        chains=expand(
-            "figures/{study}.{ext}",
-            study=("cradle", "striker", "wall"),
-            ext=("csv", "json"),
-        ),
+        tables=notebook_tables,
     output:
         report(
             "figures/notebooks/{name}.html",
@@ -43,3 +42,21 @@ rule notebook:
         figures=lambda wc: config["notebooks"]["parts"][wc.name]["figures"],
     script:
         "../scripts/render_notebook.py"
+
+
+# No converged value of the paper check typed into a notebook's source (prose takes them from the
+# build): one check of every source against the check's table, so that a notebook that does not
+# read the check need not wait for it.
+rule notebook_values:
+    input:
+        script="workflow/scripts/notebook_values.py",
+        notebooks=[str(p) for p in NOTEBOOKS],
+        check="figures/paper_check.csv",
+        package=package_sources("render"),
+    output:
+        "figures/logs/notebook_values.txt",
+    log:
+        "figures/logs/notebook_values.log",
+    threads: 1
+    script:
+        "../scripts/notebook_values.py"

@@ -2,15 +2,13 @@
 deterministic HTML (:mod:`stokescradle.render`).
 
 Each cell has ``cell_timeout`` seconds and the whole notebook ``timeout`` seconds; exceeding
-either, any failing cell, a rendered page with a problem (:func:`stokescradle.render.problems`:
-warnings or errors in the output, a remote script, unrendered TeX, too few figures), or a value of
-the paper check typed into the source (:func:`stokescradle.render.typed_values`) fails the rule."""
+either, any failing cell, or a rendered page with a problem (:func:`stokescradle.render.problems`:
+warnings or errors in the output, a remote script, unrendered TeX, too few figures) fails the
+rule.  (The values typed into a source are checked once for all: rule notebook_values.)"""
 import signal
 
-import pandas as pd
-
 from stokescradle.io import logged, write_text
-from stokescradle.render import execute, problems, to_html, typed_values
+from stokescradle.render import execute, problems, to_html
 
 sm = snakemake  # noqa: F821
 
@@ -24,10 +22,7 @@ with logged(sm.log[0]) as log:
     signal.alarm(int(sm.params.timeout))
     html = to_html(execute(sm.input.notebook, sm.params.cell_timeout, stderr=log))
     signal.alarm(0)
-    converged = pd.to_numeric(pd.read_csv(sm.input.check)["converged"], errors="coerce").dropna()
-    with open(sm.input.notebook) as fh:
-        typed = typed_values(fh.read(), converged)
-    found = problems(html, sm.params.figures) + [f"converged value {v} typed in the source" for v in typed]
+    found = problems(html, sm.params.figures)
     if found:
         raise RuntimeError(f"{sm.input.notebook}: " + "; ".join(found))
     write_text(html, sm.output[0])
