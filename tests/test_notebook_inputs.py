@@ -65,3 +65,24 @@ def test_asking_for_the_formulation_notebook_builds_the_compiled_solver_and_it_a
 def test_asking_for_the_chains_notebook_builds_its_three_studies_only():
     assert _job_counts("figures/notebooks/09_chains.html") == {"compile": 1, "cradle": 1, "striker": 1, "wall": 1,
                                                                 "notebook": 1}
+
+
+def _sentence(text, phrase):
+    """The sentence of ``text`` (markdown, lines joined) that holds ``phrase``."""
+    flat = " ".join(text.split())
+    return next(s for s in re.split(r"(?<=[.;])\s", flat) if phrase in flat and phrase in s)
+
+
+def test_the_docs_name_exactly_the_notebooks_that_draw_measured_wall_times():
+    readme = (ROOT / "README.md").read_text()
+    timed = re.findall(r"`(\w+)\.\*`", _sentence(readme, "which record measured wall times"))
+    assert timed == ["work_precision", "pairwise_models", "lammps", "lammps_gas"]
+    drawing = sorted(nb.stem for nb in NOTEBOOKS
+                     if any(f"figures/{t}.csv" in reads(nb.read_text()) for t in timed))
+    assert drawing == ["06_speed_accuracy", "08_dem"]
+    for doc, phrase in (("README.md", "which draw measured wall times"),
+                        ("docs/workflow.md", "notebooks draw measured wall times")):
+        named = re.findall(r"`(\d\d_\w+)`", _sentence((ROOT / doc).read_text(), phrase))
+        assert sorted(named) == drawing, doc
+    assert len(NOTEBOOKS) - len(drawing) == 7
+    assert "the other seven are byte-identical" in " ".join((ROOT / "docs/workflow.md").read_text().split())

@@ -84,3 +84,14 @@ def test_chunked_map_equals_unchunked_byte_for_byte(tmp_path):
     gathered = [tmp_path / f"g.{x}" for x in ("csv", "json", "pdf")]
     write_figure("fig14", cfg, CONFIG["solver"], gather_segments(list(map(str, parts)), cfg), *map(str, gathered))
     assert whole[0].read_bytes() == gathered[0].read_bytes()
+
+
+def test_the_compile_job_says_on_the_console_what_it_does_before_its_silence(tmp_path, capfd):
+    """The default profile echoes no job block (nor the rule's message): the script's own line on
+    stderr, before its output goes to the log, is what the console shows for 10-45 s."""
+    import runpy
+    import types
+    sm = types.SimpleNamespace(log=[str(tmp_path / "compile.log")], output=[str(tmp_path / "compiled.txt")])
+    runpy.run_path(str(ROOT / "workflow/scripts/compile.py"), init_globals={"snakemake": sm})
+    assert capfd.readouterr().err.startswith("compile: numba compiles the solver into its cache")
+    assert (tmp_path / "compiled.txt").read_text() == "compiled\n"
