@@ -45,6 +45,7 @@ rule all:
         "figures/paper_check.csv",
         "figures/paper_check.md",
         "figures/paper_check.html",
+        expand("figures/tables/{table}.html", table=REPORT_TABLES),
         "figures/logs/docs_check.txt",
         "figures/pairwise_models.csv",
         "figures/pairwise_models.pdf",

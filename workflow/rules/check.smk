@@ -40,11 +40,7 @@ rule paper_check:
         package=package_sources("checktable", "io"),
         parts=expand("figures/paper_check/part{k}.json", k=range(CHECK_CHUNKS)),
     output:
-        csv=report(
-            "figures/paper_check.csv",
-            caption="../report/check_csv.rst",
-            category="Paper check",
-        ),
+        csv="figures/paper_check.csv",
         md="figures/paper_check.md",
         html=report(
             "figures/paper_check.html",
@@ -99,3 +95,39 @@ rule paper_method_scan_table:
     threads: 1
     script:
         "../scripts/gather_csv.py"
+
+
+# The tables of the check in the report: a CSV report item only downloads (Snakemake's report
+# shows HTML, images and PDFs), so each is shown as an HTML page of its cells as stored.
+REPORT_TABLES = {
+    "paper_check": (
+        "The paper check as a tidy table (the rows of the check above, numbers at full "
+        "precision), for reuse in scripts."
+    ),
+    "paper_method_scan": (
+        "The paper's fixed-step RK2 read at every step dt and final time T of the scan: "
+        "for each quoted number, its value and whether it matches."
+    ),
+}
+
+
+rule table_view:
+    input:
+        script="workflow/scripts/table_view.py",
+        package=package_sources("io"),
+        csv="figures/{table}.csv",
+    output:
+        report(
+            "figures/tables/{table}.html",
+            caption="../report/table.rst",
+            category="Paper check",
+        ),
+    log:
+        "figures/logs/tables/{table}.log",
+    wildcard_constraints:
+        table="|".join(REPORT_TABLES),
+    threads: 1
+    params:
+        about=lambda wc: REPORT_TABLES[wc.table],
+    script:
+        "../scripts/table_view.py"
