@@ -95,3 +95,38 @@ def test_the_compile_job_says_on_the_console_what_it_does_before_its_silence(tmp
     runpy.run_path(str(ROOT / "workflow/scripts/compile.py"), init_globals={"snakemake": sm})
     assert capfd.readouterr().err.startswith("compile: numba compiles the solver into its cache")
     assert (tmp_path / "compiled.txt").read_text() == "compiled\n"
+
+
+# Snakemake's report shows images, HTML pages and PDFs; any other item's eye button is a data: URI
+# download that browsers block (docs/workflow.md, "The report").
+VIEWABLE = (".pdf", ".html", ".png", ".svg", ".jpg", ".jpeg")
+
+
+def test_every_report_item_is_of_a_kind_the_report_can_show():
+    import re
+    items = []
+    for rules in sorted((ROOT / "workflow/rules").glob("*.smk")):
+        items += re.findall(r'report\(\s*f?"([^"]+)"', rules.read_text())
+    assert len(items) >= 8 and "figures/tables/{table}.html" in items
+    assert [i for i in items if not i.endswith(VIEWABLE)] == []
+
+
+def test_a_table_is_shown_cell_for_cell_as_stored(tmp_path):
+    import runpy
+    import types
+    csv = tmp_path / "t.csv"
+    csv.write_text('id,converged,note\na<b,0.978456873,"x, y"\nb,1.0e-3,\n')
+    sm = types.SimpleNamespace(input=types.SimpleNamespace(csv=str(csv)), output=[str(tmp_path / "t.html")],
+                               log=[str(tmp_path / "t.log")], wildcards=types.SimpleNamespace(table="t"),
+                               params=types.SimpleNamespace(about="A table."))
+    runpy.run_path(str(ROOT / "workflow/scripts/table_view.py"), init_globals={"snakemake": sm})
+    html = (tmp_path / "t.html").read_text()
+    assert "<tr><td>a&lt;b</td><td>0.978456873</td><td>x, y</td></tr>" in html
+    assert "<tr><td>b</td><td>1.0e-3</td><td></td></tr>" in html      # not reparsed as 0.001
+    assert "A table. 2 rows" in html
+
+
+def test_the_default_profile_gives_the_report_its_stylesheet_which_starts_the_panel_at_the_top():
+    profile = yaml.safe_load((ROOT / "profiles/default/config.yaml").read_text())
+    css = (ROOT / profile["report-stylesheet"]).read_text()
+    assert "align-items: flex-start !important" in css

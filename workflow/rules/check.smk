@@ -101,7 +101,7 @@ rule paper_method_scan_table:
 # shows HTML, images and PDFs), so each is shown as an HTML page of its cells as stored.
 REPORT_TABLES = {
     "paper_check": (
-        "The paper check as a tidy table (the rows of the check above, numbers at full "
+        "The paper check as a tidy table (the rows of paper_check.html, numbers at full "
         "precision), for reuse in scripts."
     ),
     "paper_method_scan": (
