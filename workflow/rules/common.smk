@@ -81,7 +81,7 @@ def package_sources(*modules):
 
 
 # The figures' rules (figures.smk): which tables module and which inputs each one has.
-from stokescradle import config_check
+from stokescradle import config_check, notebook_reads
 from stokescradle.closed_tables import KINDS as CLOSED_KINDS
 
 
@@ -103,3 +103,12 @@ def figure_inputs(fig):
         package=package_sources("build", "figures"),
         compiled="figures/logs/compiled.txt",
     )
+
+
+def notebook_tables(wc):
+    """The tables notebook ``wc.name`` reads (stokescradle.notebook_reads): its rule's inputs."""
+    path = f"workflow/notebooks/{wc.name}.py"
+    try:
+        return notebook_reads.reads(Path(path).read_text(), path)
+    except ValueError as err:
+        raise WorkflowError(str(err)) from None

@@ -1,18 +1,8 @@
 # Every literate notebook, executed top to bottom (a failing cell fails the run, each cell within
 # the time limit) and rendered to HTML for the report. A notebook's inputs are the tables its source
-# reads (stokescradle.notebook_reads: its read_table / read_figure calls), so a table's change
+# reads (notebook_tables in common.smk: its read_table / read_figure calls), so a table's change
 # reruns only the notebooks that draw it, and one notebook asked for builds only what it reads.
-from stokescradle import notebook_reads
-
 NOTEBOOKS = sorted(Path("workflow/notebooks").glob("*.py"))
-
-
-def notebook_tables(wc):
-    path = f"workflow/notebooks/{wc.name}.py"
-    try:
-        return notebook_reads.reads(Path(path).read_text(), path)
-    except ValueError as err:
-        raise WorkflowError(str(err)) from None
 
 
 rule notebook:
