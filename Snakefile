@@ -15,7 +15,11 @@ load_yaml("config/config.yaml")
 configfile: "config/config.yaml"
 
 
+# JSON Schema's "number" admits .inf and .nan, and it cannot relate one key to another: before
+# and after the schema, the package's own checks refuse both, naming the key path.
+refuse_config(config_check.non_finite, config)
 validate(config, "workflow/schemas/config.schema.yaml")
+refuse_config(config_check.check_scenes, config)
 
 
 report: "workflow/report/workflow.rst"
@@ -41,6 +45,7 @@ rule all:
         "figures/paper_check.csv",
         "figures/paper_check.md",
         "figures/paper_check.html",
+        expand("figures/tables/{table}.html", table=REPORT_TABLES),
         "figures/logs/docs_check.txt",
         "figures/pairwise_models.csv",
         "figures/pairwise_models.pdf",
@@ -61,3 +66,4 @@ rule all:
             ext=["csv", "pdf"],
         ),
         expand("figures/notebooks/{name}.html", name=[p.stem for p in NOTEBOOKS]),
+        "figures/logs/notebook_values.txt",
