@@ -21,7 +21,7 @@ figures:
     St: {start: 1.0, stop: 12.0, num: 45}
     xtol: 1.0e-4
     scene: {h_min: 0.05, e_dry: 1.0, hf23: 1.0}
-    curves: [{label: "hf23 = 1"}]
+    curves: [{label: "$\\hat h_{23}^f = 1$"}]
   fig06:
     kind: restitution
     caption: "Figure 6. As figure 5 for hf23 = 2; dotted: e12 when the 1-2 pair first separates; shaded: it separates, then re-agglomerates."
@@ -29,16 +29,16 @@ figures:
     xtol: 1.0e-4
     show_e12_s: true
     scene: {h_min: 0.05, e_dry: 1.0, hf23: 2.0}
-    curves: [{label: "hf23 = 2"}]
+    curves: [{label: "$\\hat h_{23}^f = 2$"}]
   fig07:
     kind: restitution
     caption: "Figure 7. Wet restitution coefficients against St, simultaneous, equal films, e_dry = 1, several h_min."
     St: {start: 1.0, stop: 20.0, num: 39}
     xtol: 1.0e-3
     scene: {e_dry: 1.0, hf23: 1.0}
-    curves: [{h_min: 0.005, label: "h_min = 0.005"}, {h_min: 0.01, label: "h_min = 0.01"},
-             {h_min: 0.02, label: "h_min = 0.02"}, {h_min: 0.05, label: "h_min = 0.05"},
-             {h_min: 0.1, label: "h_min = 0.1"}]
+    curves: [{h_min: 0.005, label: "$\\hat h_{min} = 0.005$"}, {h_min: 0.01, label: "$\\hat h_{min} = 0.01$"},
+             {h_min: 0.02, label: "$\\hat h_{min} = 0.02$"}, {h_min: 0.05, label: "$\\hat h_{min} = 0.05$"},
+             {h_min: 0.1, label: "$\\hat h_{min} = 0.1$"}]
   fig08:
     kind: map
     caption: "Figure 8. Outcome map, St against h_min, simultaneous collision, hf23 = h23_0 = 2, e_dry = 1."
@@ -103,20 +103,20 @@ figures:
     presets: [fig16-stainless, fig16-chrome]
   fig17:
     kind: restitution
-    caption: "Figure 17. Three chrome-steel spheres, 12 Pa s oil, doublet model, glass criterion; h23_0 = 10 um (thick) and 20 um (thin). Experimental points are not in the text."
+    caption: "Figure 17. Three chrome-steel spheres, 12 Pa s oil, doublet model, glass criterion; h23_0 = 10 µm (thick lines) and 20 µm (thin lines). Experimental points are not in the text."
     St: {start: 0.5, stop: 8.0, num: 31}
     xtol: 1.0e-3
     experiments_note: true
-    curves: [{preset: fig17-chrome, h23_0_um: 10.0, label: "h23_0 = 10 um"},
-             {preset: fig17-chrome, h23_0_um: 20.0, label: "h23_0 = 20 um"}]
+    curves: [{preset: fig17-chrome, h23_0_um: 10.0, label: "$h_{23}^0 = 10$ µm"},
+             {preset: fig17-chrome, h23_0_um: 20.0, label: "$h_{23}^0 = 20$ µm"}]
   fig18:
     kind: restitution
-    caption: "Figure 18. Three chrome-steel spheres, 5.1 Pa s oil, doublet model, glass criterion (p_gt = 21 MPa); h23_0 = 10 um and 20 um. Experimental points are not in the text."
+    caption: "Figure 18. Three chrome-steel spheres, 5.1 Pa s oil, doublet model, glass criterion (p_gt = 21 MPa); h23_0 = 10 µm (thick lines) and 20 µm (thin lines). Experimental points are not in the text."
     St: {start: 0.5, stop: 8.0, num: 31}
     xtol: 1.0e-3
     experiments_note: true
-    curves: [{preset: fig18-chrome, h23_0_um: 10.0, label: "h23_0 = 10 um"},
-             {preset: fig18-chrome, h23_0_um: 20.0, label: "h23_0 = 20 um"}]
+    curves: [{preset: fig18-chrome, h23_0_um: 10.0, label: "$h_{23}^0 = 10$ µm"},
+             {preset: fig18-chrome, h23_0_um: 20.0, label: "$h_{23}^0 = 20$ µm"}]
 
 notebooks:                             # literate notebooks, executed and rendered to offline HTML
   cell_timeout: 60                     # seconds per cell
@@ -137,7 +137,7 @@ methods:                               # the speed-against-accuracy and stabilit
   work_precision:
     caption: "Work-precision: wall time per trajectory against the relative error of e12, e23, five scenes (isolated, fig 3 St 8, fig 13 St 10, St = St_s(1 + 1e-3), h_min = 0.005); red rings: wrong outcome."
   stability:
-    caption: "Stability: for the fixed-step RK2 (the paper's) and RK4, the fraction of points of reduced figure 14 and figure 8 grids with each failure kind, by step size; the adaptive methods' record in the note."
+    caption: "Stability: for the fixed-step RK2 (the paper's) and RK4, the fraction of points of reduced figure 14 and figure 8 grids with each failure of the step, by step size (an outcome is wrong at its T when the converged run read at the same final time T differs); the outcomes wrong only because a run stops at T, and the adaptive methods' record, in the note."
 
 # the step sizes and final times searched for the pair that best explains the paper's numbers
 paper_method_scan: {dt: [0.001, 0.0025, 0.005, 0.01], T: [10.0, 20.0, 40.0]}

@@ -63,15 +63,20 @@ def test_a_quantity_zero_on_every_curve_is_drawn_once_and_said_so():
 
 def test_stability_states_what_never_fails_instead_of_drawing_zeros():
     rows = []
-    for grid in ("g1", "g2"):
+    for grid in ("fig14", "fig08"):
         for m, settings in (("RK2 (paper)", (0.02, 0.01)), ("RK4 fixed", (0.02, 0.01)), ("DOP54", (1e-6, 1e-8))):
             for s in settings:
-                bad = 0.5 if m != "DOP54" and s == 0.02 else 0.0
-                rows.append(dict(grid=grid, method=m, setting=s, points=10, misclassified=bad,
-                                 missed_contact=bad, gap_nonpositive=0.0, separation_missed_or_late=0.0,
-                                 undetermined=0.0))
+                fixed = m != "DOP54"
+                bad = 0.5 if fixed and s == 0.02 else 0.0
+                early = (0.4 if s == 0.02 else 0.5) if fixed and grid == "fig14" else 0.0
+                rows.append(dict(grid=grid, method=m, setting=s, points=10, T=25.0 if fixed else np.inf,
+                                 misclassified=bad, stopped_early=early, missed_contact=bad, gap_nonpositive=0.0,
+                                 separation_missed_or_late=0.0, undetermined=0.0))
     fig = plotting.stability(pd.DataFrame(rows))
     texts = " ".join(t.get_text() for t in fig.texts)
-    assert "0 failures of any kind" in texts and "gap <= 0" in texts
+    assert "0 failures of any kind" in texts and "gap ≤ 0" in texts
+    # wrong only because the run stopped at T: stated with its range, not drawn as a step failure
+    assert "read at T = 25, 40–50 % of figure 14's and 0 % of figure 8's points" in texts
     heat = fig.axes[0].images[0].get_array()
     assert heat.shape == (4, 2)                    # 2 fixed methods x 2 kinds that occur, 2 steps
+    assert not any("stopped" in t.get_text() for t in fig.axes[0].get_yticklabels())

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .plotting import colors, finish, new_figure, outcome_map
+from .plotting import colors, finish, legend_beside, new_figure, outcome_map
 
 
 def _segments(d):
@@ -41,14 +41,14 @@ def cradle(df, cfg, caption=None):
     for g in range(1, max(Ns) + 1):
         top.fill_between([], [], color=palette[g - 1], label=str(g))
     top.fill_between([], [], color="#e41a1c", label="undetermined")
-    top.legend(title="agglomerates", title_fontsize=7.5, fontsize=7.5, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    legend_beside(top, title="agglomerates", title_fontsize=7.5, fontsize=7.5)
     top.set(xscale="log", xlim=(lo, hi), ylim=(min(Ns) - 0.6, max(Ns) + 0.6), yticks=Ns,
             ylabel="spheres in the chain, $N$")
     top.set_title(rf"final partition ($\hat h_{{min}} = {cfg['h_min']:g}$, $e_{{dry}} = {cfg['e_dry']:g}$; "
                   "colour: number of agglomerates)", fontsize=8.5)
     bot.set(xlabel=r"$St$ (first pair)", ylabel=r"final speed of sphere $N$, $u_N / V$", ylim=(0, 1))
     bot.plot([], [], "<", color="k", label=r"dry cradle ($St \to \infty$)")
-    bot.legend(fontsize=7.5, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    legend_beside(bot, fontsize=7.5)
     return finish(fig, caption)
 
 
@@ -58,8 +58,6 @@ def striker(df, cfg, caption=None):
     ax = fig.axes[0]
     ax.set_ylabel(r"striker radius / target radius, $R_1 / R_2$")
     ax.set_xlabel(r"$St$ of the striker's pair (reduced mass and radius)")
-    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), framealpha=0.9, edgecolor="k")
-    fig.set_size_inches(7.6, 4.6)
     return finish(fig, caption)
 
 
@@ -73,7 +71,7 @@ def wall(df, cfg, caption=None):
         diff = np.abs(d["e_sim"] - d["e_closed"]).to_numpy()
         err.plot(d["St"], np.maximum(diff, 1e-17), "o", ms=3, color=c)
     ax.set(xscale="log", ylabel=r"$e_{wet}$ (sphere leaving the wall / impact speed)", ylim=(0, 1))
-    ax.legend(fontsize=7.5, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    legend_beside(ax, fontsize=7.5)
     err.set(yscale="log", xlabel=r"$St = m v / (6 \pi \mu a^2)$, the sphere's own $m$, $a$",
             ylabel=r"$|e_{sim} - e_{(5.11)}|$", ylim=(1e-17, 1e-8))
     err.text(0.01, 0.9, "points at 1e-17: equal to the last bit", transform=err.transAxes, fontsize=7)

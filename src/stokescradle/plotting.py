@@ -7,6 +7,7 @@ so importing this module changes no backend and a notebook's inline display keep
 from __future__ import annotations
 
 import io
+import re
 
 import matplotlib
 import matplotlib.lines
@@ -23,6 +24,12 @@ FILL = {"FA": "#222222", "NC": "#7a9cc6", "RNC": "#9e9e9e", "FS": "#fff3c4", "FS
 HATCH = {"FS/FA": "//", "FS/RNC": "..", "FS/NC": "\\\\"}
 HATCH_COLOR = {"FS/FA": "#d9c7b8", "FS/RNC": "#6b5a2a", "FS/NC": "#4a6f95"}
 SYMBOL = {"h_min": r"$\hat h_{min}$", "d23": r"$\hat d_{23}^{\,0}$"}
+
+
+def figure_name(name):
+    """A scene id as a reader of the paper writes it: "fig08" -> "figure 8", "d23" -> its symbol."""
+    name = re.sub(r"\bfig(\d+)", lambda m: f"figure {int(m[1])}", name)
+    return re.sub(r"\bd23\b", lambda m: SYMBOL["d23"], name)
 
 
 class Drawing(Figure):
@@ -47,6 +54,12 @@ def new_figure(figsize, caption, **kw):
     return fig, fig.subplots(**kw)
 
 
+def legend_beside(ax, **kw):
+    """The legend of ``ax`` outside it, to the right: the curves of these figures cross the whole
+    axes (gaps rise from 0 to past 1, maps fill the plane), so any place inside hides data."""
+    return ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0, **kw)
+
+
 def finish(fig, caption):
     fig.tight_layout(rect=(0, 0.05 if caption else 0, 1, 1))
     return fig
@@ -57,7 +70,7 @@ def colors(n):
 
 
 def gaptime(df, cfg, caption=None):
-    fig, ax = new_figure((6.4, 4.4), caption)
+    fig, ax = new_figure((8.2, 4.4), caption)
     sts = list(dict.fromkeys(df["St"]))
     for c, St in zip(colors(len(sts)), sts):
         d = df[df["St"] == St]
@@ -67,27 +80,38 @@ def gaptime(df, cfg, caption=None):
     ax.axhline(1.0, color="k", lw=0.8, ls=":", label=r"separation $\hat h = 1$")
     hf23 = cfg["scenes"][0].get("hf23", 1.0)
     if hf23 != 1.0:
-        ax.axhline(hf23, color="0.4", lw=0.8, ls="-.", label=rf"2-3 film edge $\hat h_{{23}}^f={hf23:g}$")
+        ax.axhline(hf23, color="0.4", lw=0.8, ls="-.", label=rf"2–3 film edge $\hat h_{{23}}^f={hf23:g}$")
     ax.set(xlabel=r"$\hat t$", ylabel=r"$\hat h_{12}$, $\hat h_{23}$", xlim=(0, cfg["t_max"]), ylim=(0, None))
-    ax.legend(fontsize=7, ncol=2, loc="upper left")
+    legend_beside(ax, fontsize=7)
     return finish(fig, caption)
+
+
+def _widths(curves):
+    """Line width per curve: curves that differ only in the initial 2-3 gap (figures 17, 18) are
+    told apart by width as the paper draws them, the nominal (smallest) gap thick, the others thin."""
+    gaps = [c.get("h23_0_um") for c in curves]
+    rest = {tuple(sorted((k, v) for k, v in c.items() if k not in ("label", "h23_0_um"))) for c in curves}
+    if len(curves) < 2 or None in gaps or len(set(gaps)) < len(gaps) or len(rest) > 1:
+        return [1.5] * len(curves)
+    return [2.6 if g == min(gaps) else 1.0 for g in gaps]
 
 
 def restitution(df, cfg, caption=None):
     """e12 and e23 against St per curve; a quantity that is zero on every curve is drawn once and
     said so in the legend, rather than as coinciding lines hidden under each other."""
-    fig, ax = new_figure((6.4, 4.4), caption)
+    fig, ax = new_figure((8.2, 4.4), caption)
     curves = list(dict.fromkeys(df["curve"]))
+    widths = _widths(cfg["curves"]) if len(cfg.get("curves", ())) == len(curves) else [1.5] * len(curves)
     for col, ls in (("e12", "-"), ("e23", "--")):
         if len(curves) > 1 and not df[col].any():
             ax.plot(df["St"][df["curve"] == curves[0]], np.zeros((df["curve"] == curves[0]).sum()), color="0.3",
                     lw=1.5, ls=ls, label=rf"$e_{{{col[1:]}}} = 0$ on every curve")
-    for c, name in zip(colors(len(curves)), curves):
+    for c, lw, name in zip(colors(len(curves)), widths, curves):
         d = df[df["curve"] == name]
         tag = "" if len(curves) == 1 else f" ({name})"
         for col, ls in (("e12", "-"), ("e23", "--")):
             if len(curves) == 1 or df[col].any():
-                ax.plot(d["St"], d[col], color=c, lw=1.5, ls=ls, label=rf"$e_{{{col[1:]}}}${tag}")
+                ax.plot(d["St"], d[col], color=c, lw=lw, ls=ls, label=rf"$e_{{{col[1:]}}}${tag}")
         if cfg.get("show_e12_s"):
             ax.plot(d["St"], d["e12_s"], color=c, lw=1.0, ls=":", label=r"$e_{12}^s$ (temporary)")
             band = d[(d["outcome"] == "FA") & d["e12_s"].notna()]
@@ -97,7 +121,7 @@ def restitution(df, cfg, caption=None):
     ax.set(xlabel=r"$St$", ylabel=r"$e_{12}$, $e_{23}$", ylim=(0, None))
     if cfg.get("experiments_note"):
         ax.plot([], [], " ", label="experimental points: not in the paper's text")
-    ax.legend(fontsize=7, loc="upper left")
+    legend_beside(ax, fontsize=7)
     return finish(fig, caption)
 
 
@@ -169,24 +193,24 @@ def map_regions(ax, df, y, boundary="#d95f02", ticks=True):
 
 
 def outcome_map(df, cfg, caption=None):
-    fig, ax = new_figure((6.4, 4.6), caption)
+    fig, ax = new_figure((7.6, 4.6), caption)
     map_regions(ax, df, cfg["y"]["name"])
     ax.plot([], [], "|", color="#d95f02", label="bisected boundary")
-    ax.legend(fontsize=8, loc="upper right", framealpha=0.9, edgecolor="k")
+    legend_beside(ax, fontsize=8, edgecolor="k")
     return finish(fig, caption)
 
 
 def _pair_family(df, key, keylabel, solid, dashed, caption, **axes):
     """Closed-form curves against St/St_s: per value of ``key`` a solid and a dashed curve
     (columns and legend labels given as (column, label) pairs)."""
-    fig, ax = new_figure((6.4, 4.4), caption)
+    fig, ax = new_figure((8.2, 4.4), caption)
     vals = list(dict.fromkeys(df[key]))
     for c, v in zip(colors(len(vals)), vals):
         d = df[df[key] == v]
         for (col, lab), ls in ((solid, "-"), (dashed, "--")):
             ax.plot(d["St_over_St_s"], d[col], color=c, lw=1.4, ls=ls, label=rf"{lab}, {keylabel}$={v:g}$")
     ax.set(xlabel=r"$St/St_s$", **axes)
-    ax.legend(fontsize=7, ncol=2)
+    legend_beside(ax, fontsize=7)
     return finish(fig, caption)
 
 
@@ -205,17 +229,24 @@ def closed_regimes(df, cfg, caption=None):
                         caption, ylabel=r"$\hat d_{23}^{\,0}$", ylim=(0, cfg.get("d23_max", 6)))
 
 
+#: the experiments of the presets (§6.4: Donahue et al. 2010b), as the paper's captions name them
+EXPERIMENT = {"fig16-stainless": "stainless steel, 12 Pa s oil", "fig16-chrome": "chrome steel, 5.1 Pa s oil",
+              "fig17-chrome": "chrome steel, 12 Pa s oil", "fig18-chrome": "chrome steel, 5.1 Pa s oil"}
+
+
 def glass(df, cfg, caption=None):
-    fig, ax = new_figure((6.4, 4.4), caption)
+    fig, ax = new_figure((8.6, 4.4), caption)
     names = list(dict.fromkeys(df["preset"]))
     for c, name in zip(colors(len(names)), names):
         d = df[df["preset"] == name]
+        who = EXPERIMENT.get(name, name)
         ax.plot(d["St"], d["e12_glass"], color=c, lw=1.5,
-                label=rf"{name}: $h_{{min}}=h_g$ (6.4), $St_s={d['St_s'].iloc[0]:.2f}$")
-        ax.plot(d["St"], d["e12_fixed"], color=c, lw=1.2, ls="--", label=rf"{name}: $h_{{min}}$ fixed at its $St_s$ value")
-    ax.plot([], [], " ", label="experimental points: not in the paper's text")
+                label=rf"{who}: $h_{{min}}=h_g$ (6.4), $St_s={d['St_s'].iloc[0]:.2f}$")
+        ax.plot(d["St"], d["e12_fixed"], color=c, lw=1.2, ls="--",
+                label=rf"{who}: $h_{{min}}$ fixed at its $St_s$ value")
+    ax.plot([], [], " ", label="experiments of Donahue et al. (2010b): not in the paper's text")
     ax.set(xlabel=r"$St$", ylabel=r"$e$", ylim=(0, 1))
-    ax.legend(fontsize=7, loc="lower right")
+    legend_beside(ax, fontsize=7)
     return finish(fig, caption)
 
 
@@ -226,6 +257,10 @@ def draw(df, cfg, caption=None):
             "glass": glass}[cfg["kind"]](df, cfg, caption)
 
 
+#: the work-precision scenes of :mod:`stokescradle.precision`, as its docstring describes them
+SCENE_TITLE = {"isolated": r"isolated pair, $St = 6$", "fig03_St8": r"figure 3, $St = 8$",
+               "fig13_St10": r"figure 13, $St = 10$", "near_critical": r"$St = St_s\,(1 + 10^{-3})$",
+               "small_gap": r"$\hat h_{min} = 0.005$, $St = 20$"}
 MARK = {"RK2 (paper)": "s", "RK4 fixed": "D", "DOP54": "o", "DOP54, 1-D integrated": "*", "RK45": "^",
         "DOP853": "v", "LSODA": "P", "Radau": "X"}
 
@@ -250,7 +285,8 @@ def work_precision(df, caption=None):
             ax.loglog(err, g["wall"], marker=MARK.get(m, "o"), color=palette[m], ms=4, lw=1, label=m)
             bad = failed | ~g["outcome_right"].astype(bool)
             ax.loglog(err[bad], g["wall"][bad], "o", mfc="none", mec="r", ms=9)
-        ax.set(title=sc, xlabel="relative error of e12, e23", ylabel="wall time per trajectory (s)")
+        ax.set(title=SCENE_TITLE.get(sc, sc), xlabel=r"relative error of $e_{12}$, $e_{23}$",
+               ylabel="wall time per trajectory (s)")
     axes[0].plot([], [], "o", mfc="none", mec="r", label="wrong outcome or failed")
     handles = axes[0].get_legend_handles_labels()
     for ax in axes[len(scenes):]:
@@ -262,8 +298,8 @@ def work_precision(df, caption=None):
     return finish(fig, caption)
 
 
-KINDS = {"misclassified": "wrong outcome", "missed_contact": "steps through h_min",
-         "separation_missed_or_late": "separation missed or late", "gap_nonpositive": "gap <= 0",
+KINDS = {"misclassified": "wrong outcome at its T", "missed_contact": r"steps through $\hat h_{min}$",
+         "separation_missed_or_late": "separation missed or late", "gap_nonpositive": "gap ≤ 0",
          "undetermined": "undetermined"}
 FIXED = ("RK2 (paper)", "RK4 fixed")
 
@@ -281,14 +317,28 @@ def _failure_matrix(d, kinds):
     return np.array(rows), labels, steps
 
 
+def _stopped_note(df):
+    """The fixed-step runs' outcomes that are wrong only because the run stopped at its final time
+    T (the converged run read at T gives the same), per grid: stated, since the step is not at fault."""
+    fixed = df[df["method"].isin(FIXED)]
+    parts = []
+    for gname, d in fixed.groupby("grid", sort=False):
+        lo, hi = 100 * d["stopped_early"].min(), 100 * d["stopped_early"].max()
+        parts.append(f"{lo:.0f}" + ("" if round(lo) == round(hi) else f"–{hi:.0f}") + f" % of {figure_name(gname)}'s")
+    T = ", ".join(f"{t:g}" for t in fixed["T"].unique())
+    return (f"Stopped too early (not drawn): read at T = {T}, {' and '.join(parts)} points are wrong at every step, "
+            "as the converged run read at the same T is: the final time's fault, not the step's.")
+
+
 def stability(df, caption=None):
     """Where each method fails, read at a glance: per grid a heat map of the fraction of points
-    by (fixed-step method, failure kind) and step size; the adaptive methods' clean record and
-    the failure kinds that never occur are stated in the title instead of drawn as zero lines."""
+    by (fixed-step method, failure kind) and step size; the outcomes wrong only because a run
+    stops at a final time, the adaptive methods' clean record and the failure kinds that never
+    occur are stated in the note instead of drawn."""
     grids = list(dict.fromkeys(df["grid"]))
     kinds = [k for k in KINDS if (df[k] > 0).any()]
     never = [KINDS[k] for k in KINDS if k not in kinds]
-    fig, axes = new_figure((3.2 + 3.0 * len(grids), 4.2), caption, ncols=len(grids), squeeze=False, sharey=True)
+    fig, axes = new_figure((3.2 + 3.0 * len(grids), 5.0), caption, ncols=len(grids), squeeze=False, sharey=True)
     for ax, gname in zip(axes[0], grids):
         d = df[df["grid"] == gname]
         mat, labels, steps = _failure_matrix(d, kinds)
@@ -298,7 +348,7 @@ def stability(df, caption=None):
                     color="w" if v > 0.55 else "k")
         ax.set_xticks(range(len(steps)), [f"{s:g}" for s in steps])
         ax.set_yticks(range(len(labels)), labels, fontsize=7.5)
-        ax.set(xlabel="fixed step dt", title=f"{gname} scene, {d['points'].iloc[0]} points")
+        ax.set(xlabel=r"fixed step $\Delta \hat t$", title=f"{figure_name(gname)} scene, {d['points'].iloc[0]} points")
     adaptive = df[~df["method"].isin(FIXED)]
     clean = not adaptive[list(KINDS)].to_numpy().any()
     note = (f"Adaptive {' and '.join(adaptive['method'].unique())} (rtol {adaptive['setting'].min():g} to "
@@ -306,9 +356,10 @@ def stability(df, caption=None):
                                                   else "failures, see the table."))
     if never:
         note += f" Never for any method: {', '.join(never)}."
-    fig.suptitle("Where the fixed-step methods fail: fraction of points, by failure kind and step", fontsize=10)
-    fig.text(0.5, 0.11 if caption else 0.04, note, ha="center", fontsize=8)
-    fig.subplots_adjust(left=0.25, right=0.9, bottom=0.26 if caption else 0.2, top=0.88, wspace=0.08)
+    fig.suptitle("Where the fixed steps fail: fraction of points, by failure kind and step", fontsize=10)
+    fig.text(0.5, 0.11 if caption else 0.03, _stopped_note(df) + "\n" + note, ha="center", va="bottom",
+             fontsize=7.5, wrap=True)
+    fig.subplots_adjust(left=0.25, right=0.9, bottom=0.34 if caption else 0.26, top=0.9, wspace=0.08)
     fig.colorbar(im, ax=axes[0].tolist(), label="fraction of points", fraction=0.04, pad=0.02)
     return fig
 
@@ -336,7 +387,7 @@ def pairwise_models(df, exact_maps, y_names, caption=None):
     boundaries in black, wrong points crossed), e12 and e23 errors along St, the cost per
     collision, and the soft model's convergence with stiffness."""
     scenes = list(exact_maps)
-    fig, axes = new_figure((4.0 * len(scenes), 11.0), caption, nrows=3, ncols=len(scenes), squeeze=False)
+    fig, axes = new_figure((4.0 * len(scenes) + 1.2, 11.0), caption, nrows=3, ncols=len(scenes), squeeze=False)
     m = df[df["panel"] == "map"]
     score = wrong_fraction(df).set_index(["scene", "model"])
     for j, sc in enumerate(scenes):
@@ -344,14 +395,14 @@ def pairwise_models(df, exact_maps, y_names, caption=None):
             ax = axes[i, j]
             _model_map(ax, m[(m["scene"] == sc) & (m["model"] == model)], exact_maps[sc], y_names[sc])
             w = score.loc[(sc, model)]
-            ax.set(title=f"{sc} scene, {model}: {100 * w['wrong']:.0f} % wrong\n"
+            ax.set(title=f"{figure_name(sc)} scene, {model}: {100 * w['wrong']:.0f} % wrong\n"
                          f"({100 * w['wrong_ultimate']:.0f} % without the FS/ prefix)",
                    xlabel=r"$St$", ylabel=SYMBOL.get(y_names[sc], y_names[sc]))
     outs = sorted(set(m["outcome"]) | set(m["exact_outcome"]))
     handles = [matplotlib.patches.Patch(facecolor=FILL.get(o, "#e41a1c"), label=o) for o in outs]
     handles += [matplotlib.lines.Line2D([], [], color="k", label="exact boundary"),
                 matplotlib.lines.Line2D([], [], ls="", marker="x", color="#e41a1c", label="outcome wrong")]
-    axes[0, -1].legend(handles=handles, fontsize=6.5, loc="upper right", framealpha=0.9)
+    legend_beside(axes[0, -1], handles=handles, fontsize=6.5)
     _errors_panel(axes[2, 0], df[df["panel"] == "errors"])
     _cost_panel(axes[2, 1], df[df["panel"] == "cost"])
     _convergence_panel(axes[2, 2], df[df["panel"] == "convergence"])
@@ -362,8 +413,9 @@ def _errors_panel(ax, e):
     for model, g in e.groupby("model", sort=False):
         for col, ls in (("e12", "-"), ("e23", "--")):
             ax.semilogy(g["St"], (g[col] - g[f"{col}_exact"]).abs().clip(lower=1e-16), ls=ls,
-                        color=MODEL_COLOR[model], label=f"{model}: |{col} error|")
-    ax.set(xlabel=r"$St$", ylabel="absolute error", title=f"{e['scene'].iloc[0]}:\ne against the exact model")
+                        color=MODEL_COLOR[model], label=rf"{model}: $|e_{{{col[1:]}}}$ error$|$")
+    ax.set(xlabel=r"$St$", ylabel="absolute error",
+           title=f"{figure_name(e['scene'].iloc[0])} scene:\n$e$ against the exact model")
     ax.legend(fontsize=6.5)
 
 
@@ -376,9 +428,9 @@ def _cost_panel(ax, c):
 
 
 def _convergence_panel(ax, c):
-    ax.loglog(c["stiffness"], c["error"], "o-", color=MODEL_COLOR["soft"], label="soft: |e12 / (5.11) - 1|")
+    ax.loglog(c["stiffness"], c["error"], "o-", color=MODEL_COLOR["soft"], label=r"soft: $|e_{12}/(5.11) - 1|$")
     k = c["stiffness"].to_numpy()
     ax.loglog(k, c["error"].iloc[0] * (k / k[0]) ** -0.5, "k:", lw=0.8, label=r"slope $-1/2$")
-    ax.set(xlabel="contact stiffness k", ylabel="relative error of e12",
-           title="soft model, isolated pair\n(St 10, h_min 0.05, e_dry 0.9)")
+    ax.set(xlabel=r"contact stiffness $k$", ylabel=r"relative error of $e_{12}$",
+           title="soft model, isolated pair\n" r"($St = 10$, $\hat h_{min} = 0.05$, $e_{dry} = 0.9$)")
     ax.legend(fontsize=6.5)

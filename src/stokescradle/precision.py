@@ -32,6 +32,7 @@ import pandas as pd
 from . import pairwise as pw
 from .outcome import simulate
 from .params import Collision
+from .result import label
 from .rk2 import simulate_rk2
 
 H = 0.05
@@ -101,19 +102,19 @@ def work_precision(scenes=tuple(SCENES), repeats=3, batch=64, T=None):
         isolated = ref["e23"] is None
         T_end = T or (1.2 * ref["t_separate"] + 5 if isolated else 30.0)
         c = Collision(**sc)
-        for scheme, label in (("midpoint", "RK2 (paper)"), ("rk4", "RK4 fixed")):
+        for scheme, mname in (("midpoint", "RK2 (paper)"), ("rk4", "RK4 fixed")):
             for dt in FIXED_STEPS:
                 r, wall = _timed(lambda: simulate_rk2(c, dt=dt, T=T_end, scheme=scheme), repeats)
                 e12 = r.e12          # for the isolated pair the final speed is the separation speed
-                rows.append(dict(scene=name, method=label, setting=dt, wall=wall,
+                rows.append(dict(scene=name, method=mname, setting=dt, wall=wall,
                                  nfev=(2 if scheme == "midpoint" else 4) * round(T_end / dt),
                                  **_errors(ref, r.outcome, e12, r.e23, r.first("12", "contact"), _first_sep(r.events))))
-        for label, (method, pairs, tols) in METHODS.items():
+        for mname, (method, pairs, tols) in METHODS.items():
             for tol in tols:
                 r, wall = _timed(lambda: simulate(**sc, rtol=tol, atol=tol / 100, method=method, pairs=pairs,
                                                   record=False), repeats)
                 e12 = r.e12_s if isolated else r.e12
-                rows.append(dict(scene=name, method=label, setting=tol, wall=wall, nfev=r.nfev,
+                rows.append(dict(scene=name, method=mname, setting=tol, wall=wall, nfev=r.nfev,
                                  **_errors(ref, r.outcome, e12, r.e23, r.first("12", "contact"), _first_sep(r.events))))
         for row in rows:
             if row["scene"] == name:
@@ -127,11 +128,34 @@ STABILITY_GRIDS = {
 }
 
 
+def read_at(r, c, T):
+    """The outcome the paper's reading (§4, :mod:`stokescradle.rk2`) takes from the converged run
+    ``r`` of collision ``c`` stopped at ``T``: a pair is separated if it is outside its film at
+    ``T``, with ``FS/`` if both were outside at some time after the first contact.  Film entries
+    and exits are the run's exact events, so this is the fixed-step reading without the step."""
+    inside = {"12": True, "23": c.h23_0 < c.hf23}
+    contacted = full = False
+    for t, pair, kind in r.events:
+        if t > T:
+            break
+        contacted = contacted or kind == "contact"
+        if kind in ("touch", "separate"):
+            inside[pair] = kind == "touch"
+        full = full or (contacted and not any(inside.values()))
+    return label(True, (not inside["12"], not inside["23"]), full)
+
+
 def stability(grids=tuple(STABILITY_GRIDS), T=25.0, steps=(0.02, 0.01, 0.005, 0.002)):
-    """Per (grid, method, setting): the fraction of misclassified outcomes against the converged
-    ones, and the failure kinds counted separately: a step through the contact gap (missed
-    contact: overshoot beyond 10 % of the gap), a gap at or below zero, a separation missed or
-    found late (first separation off by more than 0.05 or absent), and ``undetermined``."""
+    """Per (grid, method, setting): the fraction of points whose outcome is wrong, split by why.
+
+    A fixed-step run is read at its final time ``T``; where the converged run read at the same
+    ``T`` (:func:`read_at`) gives that same outcome, the fault is the stopping time
+    (``stopped_early``), not the step; ``misclassified`` counts the outcomes that differ from the
+    converged run read at ``T`` (the step's fault; for the adaptive methods, which run to a
+    certified end, from the ultimate outcome).  The step's other failure kinds: a step through
+    the contact gap (missed contact: overshoot beyond 10 % of the gap), a gap at or below zero, a
+    separation missed or found late (a converged first separation before ``T`` off by more than
+    0.05 or absent), and ``undetermined``."""
     rows = []
     for gname in grids:
         g = dict(STABILITY_GRIDS[gname])
@@ -139,27 +163,30 @@ def stability(grids=tuple(STABILITY_GRIDS), T=25.0, steps=(0.02, 0.01, 0.005, 0.
         S, Y = (a.ravel() for a in np.meshgrid(St, ys))
         pts = [dict(g, St=float(s), **{yname: float(y)}) for s, y in zip(S, Y)]
         refs = [simulate(**p, rtol=1e-12, atol=1e-14, record=False) for p in pts]
-        for scheme, label in (("midpoint", "RK2 (paper)"), ("rk4", "RK4 fixed")):
+        at_T = [read_at(r, Collision(**p), T) for r, p in zip(refs, pts)]
+        for scheme, name in (("midpoint", "RK2 (paper)"), ("rk4", "RK4 fixed")):
             for dt in steps:
                 rs = [simulate_rk2(Collision(**p), dt=dt, T=T, scheme=scheme) for p in pts]
-                rows.append(_stab_row(gname, label, dt, refs, [r.outcome for r in rs],
+                rows.append(_stab_row(gname, name, dt, T, refs, at_T, [r.outcome for r in rs],
                                       [r.penetration > 0.1 for r in rs], [r.n_clamped > 0 for r in rs],
                                       [_first_sep(r.events) for r in rs]))
         for method, tols in (("DOP54", (1e-4, 1e-6, 1e-8)), ("RK45", (1e-4, 1e-6, 1e-8))):
             for tol in tols:
                 rs = [simulate(**p, rtol=tol, atol=tol / 100, method=method, record=False,
                                pairs="exact" if method == "DOP54" else "integrate") for p in pts]
-                rows.append(_stab_row(gname, method, tol, refs, [r.outcome for r in rs], [False] * len(rs),
-                                      [False] * len(rs), [_first_sep(r.events) for r in rs]))
+                rows.append(_stab_row(gname, method, tol, math.inf, refs, [r.outcome for r in refs],
+                                      [r.outcome for r in rs], [False] * len(rs), [False] * len(rs),
+                                      [_first_sep(r.events) for r in rs]))
     return pd.DataFrame(rows)
 
 
-def _stab_row(grid, method, setting, refs, outcomes, through, clamped, seps):
+def _stab_row(grid, method, setting, T, refs, at_T, outcomes, through, clamped, seps):
     ref_sep = [_first_sep(r.events) for r in refs]
-    late = [(not math.isnan(a)) and (math.isnan(b) or abs(b - a) > 0.05) for a, b in zip(ref_sep, seps)]
+    late = [a < T and (math.isnan(b) or abs(b - a) > 0.05) for a, b in zip(ref_sep, seps)]
     n = len(refs)
-    return dict(grid=grid, method=method, setting=setting, points=n,
-                misclassified=sum(o != r.outcome for o, r in zip(outcomes, refs)) / n,
+    return dict(grid=grid, method=method, setting=setting, points=n, T=T,
+                misclassified=sum(o != a for o, a in zip(outcomes, at_T)) / n,
+                stopped_early=sum(o == a != r.outcome for o, a, r in zip(outcomes, at_T, refs)) / n,
                 missed_contact=sum(through) / n, gap_nonpositive=sum(clamped) / n,
                 separation_missed_or_late=sum(late) / n,
                 undetermined=sum(o == "undetermined" for o in outcomes) / n)
