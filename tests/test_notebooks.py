@@ -2,6 +2,7 @@
 (:mod:`stokescradle.render`) is tested here on a small notebook; the workflow's notebook rule
 runs the same checks on every real notebook after executing it (and so does CI)."""
 import ast
+import re
 import pathlib
 
 import pytest
@@ -90,3 +91,27 @@ def test_a_rendered_notebook_is_offline_deterministic_and_has_its_figure(tmp_pat
     assert first == second
     assert problems(first, 1) == []
     assert first.count("<math") == 3 and "(5.3)" in first
+
+
+@pytest.mark.parametrize("nb", NOTEBOOKS, ids=lambda p: p.stem)
+def test_the_headings_of_a_notebook_render_as_text_not_raw_math(nb):
+    """nbconvert re-serialises a heading to add its anchor, which turns MathML into ``ns0:math``,
+    which browsers draw as raw text ("h^min"): headings carry no TeX."""
+    import jupytext
+
+    from stokescradle.render import to_html
+
+    book = jupytext.read(nb)
+    book.cells = [c for c in book.cells if c.cell_type == "markdown"]
+    html = to_html(book)
+    headings = re.findall(r"<h[1-6][^>]*>.*?</h[1-6]>", html, re.S)
+    assert headings and not [h for h in headings if "ns0:" in h or "%5E" in h]
+
+
+def test_a_heading_with_tex_is_what_the_heading_test_catches():
+    import nbformat
+
+    from stokescradle.render import to_html
+
+    book = nbformat.v4.new_notebook(cells=[nbformat.v4.new_markdown_cell("## Map in (St, $\\hat h_{min}$)")])
+    assert "ns0:math" in to_html(book)

@@ -116,7 +116,7 @@ df, cfg = read_figure("fig07")
 draw(df, cfg)
 
 # %% [markdown]
-# ## Figure 8: the map of outcomes in (St, $\hat h_{min}$)
+# ## Figure 8: the map of outcomes in (St, ĥ<sub>min</sub>)
 #
 # Each grid line's boundaries are bisected; the regions between lines join the bisected points.
 

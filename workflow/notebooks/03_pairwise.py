@@ -4,7 +4,7 @@
 # When the 2-3 air gap $\hat d_{23}^0$ is large, the 1-2 collision is over before sphere 2 reaches
 # sphere 3: the three-body problem splits into two-body ones, and §5.2 solves them in closed form.
 # This notebook derives each formula, checks it against the solver run on the full model, and
-# shows where the printed formulas have misprints (`ERRATA.md`).
+# shows where the printed formulas have misprints (`docs/errata.md`).
 #
 # ## The isolated pair
 #
@@ -58,7 +58,7 @@ Markdown("\n".join(rows) + f"\n\nLargest difference: {worst:.1e}.")
 # (Those are separate phases of the package: the 1-D phase of a pair alone in its film *is* (5.3),
 # so the match tests the quadrature and the event bookkeeping, not a second integrator.)
 #
-# ## Figure 10: the times, and a finding about the singularity at $St_s$
+# ## Figure 10: the times, and a finding about the singularity at St<sub>s</sub>
 
 # %%
 df, cfg = read_figure("fig10")
@@ -150,11 +150,19 @@ Markdown(f"The sequential window of §5.4, (5.19): pairwise collisions with equa
 
 # %% [markdown]
 # ## Figure 9: when the 2-3 force starts
-#
-# Figure 9 has an air gap $\hat d_{23}^0 = 3$ at St = 4 and 8. The paper's 2-3 contact times are
-# reproduced only if the 2-3 film force is zero until the 2-3 films touch (the model's own (2.2));
-# letting it act from $t = 0$ moves the St = 4 contact to about 4.58.
 
 # %%
 df, cfg = read_figure("fig09")
+gaps = sorted({sc["d23"] for sc in cfg["scenes"]})
+sts = " and ".join(f"{sc['St']:g}" for sc in cfg["scenes"])
+t23 = {sc["St"]: check.loc[f"fig09.St{sc['St']:g}.t_contact23"] for sc in cfg["scenes"]
+       if f"fig09.St{sc['St']:g}.t_contact23" in check.index}
+Markdown(f"Figure 9 has an air gap $\\hat d_{{23}}^0$ = {', '.join(f'{g:g}' for g in gaps)} (the paper: "
+         "as thick as the combined film) at St = " + sts + ". The paper's 2-3 contact times are reproduced "
+         "only if the 2-3 film force is zero until the 2-3 films touch (the model's own (2.2)): "
+         + "; ".join(f"at St = {St:g}, {float(r['converged']):.3f} (the paper {r['quoted']})" for St, r in t23.items())
+         + ". Letting it act from $t = 0$ moves the St = 4 contact to about 4.58 "
+         "(`docs/errata.md#force-from-film-touch`).")
+
+# %%
 draw(df, cfg)
