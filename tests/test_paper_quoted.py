@@ -30,7 +30,7 @@ def test_figure4_outcomes(St, outcome):
 def test_figure9_St8():
     r = simulate(St=8.0, h_min=HM, d23=1.0)
     assert within(r.first("23", "contact"), 3.42, 2) and r.outcome == "FS"
-    assert r.e12 < 1e-8      # spheres 1 and 2 drift at a constant gap (ERRATA)
+    assert r.e12 < 1e-8      # spheres 1 and 2 drift at a constant gap (docs/errata.md#fig9-drift)
 
 
 def test_sec52_numbers():

@@ -4,11 +4,11 @@ Dimensionless as in §4: lengths on h12_0, velocities on v1_0, time on h12_0 / v
 the combined film of the 2-3 pair (called h23^0 in §5.2, where it equals h23^f); for the 2-3
 collision the pair's own units are used exactly as the paper does (St*, h_min* = h_min / hf23).
 
-Misprints corrected here (see ERRATA.md and the tests):
-* (5.10): the second term of the denominator is S(h)/St, not S(h) St.
-* (5.14b): St < 3 St_s / 2 (= 3 St_c for e_dry = 1), not 3 St_c / 2.
-* (5.15): t23 = t_s + (d23 - t_s / 2) / v2_s (the printed form lacks a factor 1/2).
-* (5.21): the denominator is (1 - v1_s / v2_s), as printed in (5.21) itself.
+Misprints corrected here (each derived in docs/errata.md, and tested):
+* (5.10): the second term of the denominator is S(h)/St, not S(h) St (#eq-5-10).
+* (5.14b): St < 3 St_s / 2 (= 3 St_c for e_dry = 1), not 3 St_c / 2 (#eq-5-14b).
+* (5.15): t23 = t_s + (d23 - t_s / 2) / v2_s (the printed form lacks a factor 1/2; #eq-5-15).
+* (5.21): the denominator is (1 - v1_s / v2_s), as printed in (5.21) itself (#eq-5-21).
 """
 from __future__ import annotations
 
