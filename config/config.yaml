@@ -139,8 +139,9 @@ methods:                               # the speed-against-accuracy and stabilit
   stability:
     caption: "Stability: for the fixed-step RK2 (the paper's) and RK4, the fraction of points of reduced figure 14 and figure 8 grids with each failure of the step, by step size (an outcome is wrong at its T when the converged run read at the same final time T differs); the outcomes wrong only because a run stops at T, and the adaptive methods' record, in the note."
 
-# the step sizes and final times searched for the pair that best explains the paper's numbers
-paper_method_scan: {dt: [0.001, 0.0025, 0.005, 0.01], T: [10.0, 20.0, 40.0]}
+# the step sizes and final times searched for the pair that best explains the paper's numbers;
+# T = 150 reads the method's long-time (ultimate) outcome, where the drift-back of figures 14, 15 ends
+paper_method_scan: {dt: [0.001, 0.0025, 0.005, 0.01], T: [10.0, 20.0, 40.0, 150.0]}
 
 # Where DEM's pairwise models fail: the sequential-binary and soft-sphere models against the
 # exact one on the map scenes (figures/pairwise_models.{csv,pdf}, stokescradle.compare)

@@ -96,7 +96,7 @@
   tolerance: 0.005
   how: {kind: event, scene: {St: 4.0, h_min: 0.05, e_dry: 1.0, d23: 1.0}, pair: "23", event: contact}
   expect: paper_method_only
-  note: "ERRATA: letting the 2-3 force act before the films touch would give about 4.58 instead"
+  note: "letting the 2-3 force act before the films touch would give about 4.58 instead (docs/errata.md#force-from-film-touch)"
 - id: fig09.St8.t_contact23
   source: "§5.2, figure 9"
   quoted: 3.42
@@ -171,7 +171,7 @@
   tolerance: 0.005
   how: {kind: transition, scene: {h_min: 0.05, e_dry: 0.9, hf23: 1.0, d23: 3.0}, lo: 4.5, hi: 6.5, by: ultimate}
   expect: not_reproduced
-  note: "simulated FA/NC boundary 5.1897 at d23 = 1 to 4 (5.153 at d23 = 0); 5.35 is the upper edge of the window (5.19). With equal films sphere 1 does catch the 2-3 pair for 5.19 < St < 5.35, but the final state is NC, not FA (with hf23 = 2 the FA boundary does sit at the window edge: fig15.St_FA_RNC). Just above the boundary the 2-3 pair drifts back after a time that grows without bound, so runs there need t_max up to 1e6"
+  note: "simulated FA/NC boundary 5.1897 at d23 = 1 to 4 (5.153 at d23 = 0); 5.35 is the upper edge of the window (5.19). With equal films sphere 1 does catch the 2-3 pair for 5.19 < St < 5.35, but the final state is NC, not FA (with hf23 = 2 the FA boundary does sit at the window edge: fig15.St_FA_RNC). Just above the boundary the 2-3 pair drifts back after a time that grows without bound, so runs there need t_max up to 1e6. The paper's RK2 run long (dt = 0.01, T = 150: figures/paper_method_scan.csv) gives 5.3555 at d23 = 0, and at d23 = 3 an outcome that alternates between FA and NC over 5.28 < St < 5.38 (to 5.42 at T = 400), as the drift-back is caught on one step or the next: bisected 5.3804, edges at 5.3125, 5.3475, 5.3725. The quoted 5.35 lies inside that band: run long, the paper's method does not place this boundary to better than 0.1"
 - id: fig15.St_FA_RNC
   source: "§5.4, figure 15 (ultimate outcome, at d23 = 3)"
   quoted: 5.35
@@ -210,14 +210,14 @@
   tolerance: 0.05
   how: {kind: transition, scene: {preset: fig17-chrome, h23_0_um: 10.0}, lo: 1.0, hi: 2.5}
   expect: not_reproduced
-  note: "converged 1.784, RK2 1.839; the boundary does not depend on h23_0 (1-20 um) and is 1.662 with p_gt = 21 MPa: the quoted 1.6 needs a parameter the text does not give"
+  note: "converged 1.784, RK2 1.839; the boundary does not depend on h23_0 (1-20 µm) and is 1.662 with p_gt = 21 MPa: the quoted 1.6 needs a parameter the text does not give"
 - id: fig17.St_RNC_FS
   source: "§6.4, figure 17 (h23_0 = 10 um)"
   quoted: 3.8
   tolerance: 0.05
   how: {kind: transition, scene: {preset: fig17-chrome, h23_0_um: 10.0}, lo: 3.0, hi: 5.0}
   expect: not_reproduced
-  note: "converged 3.704, RK2 4.379; strongly dependent on h23_0: 5.99 (1 um), 3.70 (10 um), 3.03 (20 um); 3.69 with p_gt = 21 MPa"
+  note: "converged 3.704, RK2 4.379; strongly dependent on h23_0: 5.99 (1 µm), 3.70 (10 µm), 3.03 (20 µm); 3.69 with p_gt = 21 MPa"
 - id: sec63.h_e
   source: "§6.3, Eq. (6.3), Donahue et al. (2010b) parameters (um)"
   quoted: 5.0
@@ -230,4 +230,4 @@
   tolerance: 0.5
   how: {kind: closed, expr: h_g, args: {preset: sec63-donahue, v_r: 0.5}}
   expect: not_reproduced
-  note: "(6.4) with the stated numbers gives 15.1 um; 18 um needs v_r = 0.71 m/s, or a = 9.0 mm, or p_gt = 353 MPa (ERRATA)"
+  note: "(6.4) with the stated numbers gives 15.1 µm; 18 µm needs v_r = 0.71 m/s, or a = 9.0 mm, or p_gt = 353 MPa (docs/errata.md#s63-h-g)"

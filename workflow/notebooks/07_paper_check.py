@@ -78,7 +78,9 @@ Markdown("\n".join(f"* **{r.id}** ({r.source}), *{r.verdict}*: quoted {r.quoted}
 #
 # The text gives neither. The workflow ran the paper's method over a grid of steps $\Delta t$ and
 # final times $T$ (`figures/paper_method_scan.csv`) and counts, for each pair, how many quoted
-# numbers it matches: the best pair is the reading used in the `paper_method` column.
+# numbers it matches; the `paper_method` column above uses the reading set in
+# `config/config.yaml` (`paper_method`). The longest $T$ reads the method's ultimate outcome,
+# after the slow drift-back of the sequential maps has ended.
 
 # %%
 scan = read_table("paper_method_scan")
@@ -96,3 +98,14 @@ ax.set(xlabel="final time T", ylabel=r"step $\Delta t$",
 fig.colorbar(im, ax=ax)
 fig.tight_layout()
 fig
+
+# %%
+top = score[score["sum"] == score["sum"].max()]
+long = scan[(scan["T"] == scan["T"].max()) & (scan["id"] == "fig14.St_FA_NC")]
+Markdown("Most matches: " + ", ".join(f"$\\Delta t$ = {r.dt:g} with $T$ = {r.T:g}" for r in top.itertuples())
+         + f" ({int(top['sum'].iloc[0])} of {int(top['count'].iloc[0])}). Figure 14's FA/NC boundary "
+         f"({check.set_index('id').loc['fig14.St_FA_NC', 'source']}, quoted {long['quoted'].iloc[0]}), "
+         f"the paper's method run to $T$ = "
+         f"{long['T'].iloc[0]:g}: " + ", ".join(f"{float(r.paper_method):.4f} at $\\Delta t$ = {r.dt:g}"
+                                                for r in long.itertuples())
+         + "; its note (in the list above) gives the band over which that long-time outcome alternates.")
