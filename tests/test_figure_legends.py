@@ -104,8 +104,8 @@ def test_no_legend_covers_a_map(name):
 
 def test_no_legend_covers_the_chain_figures():
     St = np.geomspace(1.0, 100.0, 9)
-    wall = pd.concat([pd.DataFrame(dict(e_dry=e, St=St, e_closed=e * (1 - 3 / St).clip(0), e_sim=e * (1 - 3 / St).clip(0)))
-                      for e in (1.0, 0.5)])
+    e = lambda e_dry: e_dry * (1 - 3 / St).clip(0)
+    wall = pd.concat([pd.DataFrame(dict(e_dry=d, St=St, e_closed=e(d), e_sim=e(d))) for d in (1.0, 0.5)])
     assert covered(plot_chains.draw("wall", wall, {}, "caption")) == []
     striker = _map().rename(columns={"h_min": "ratio"})
     cfg = dict(CONFIG["chains"]["striker"])
