@@ -70,7 +70,7 @@ def wall(df, cfg, caption=None):
                 label="simulated, sphere and wall" if k == len(set(df["e_dry"])) - 1 else None)
         diff = np.abs(d["e_sim"] - d["e_closed"]).to_numpy()
         err.plot(d["St"], np.maximum(diff, 1e-17), "o", ms=3, color=c)
-    ax.set(xscale="log", ylabel=r"$e_{wet}$ (sphere leaving the wall / impact speed)", ylim=(0, 1))
+    ax.set(xscale="log", ylabel="$e_{wet}$ (speed leaving\nthe wall / impact speed)", ylim=(0, 1))
     legend_beside(ax, fontsize=7.5)
     err.set(yscale="log", xlabel=r"$St = m v / (6 \pi \mu a^2)$, the sphere's own $m$, $a$",
             ylabel=r"$|e_{sim} - e_{(5.11)}|$", ylim=(1e-17, 1e-8))

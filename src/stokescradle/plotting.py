@@ -7,6 +7,7 @@ so importing this module changes no backend and a notebook's inline display keep
 from __future__ import annotations
 
 import io
+import math
 import re
 
 import matplotlib
@@ -24,6 +25,7 @@ FILL = {"FA": "#222222", "NC": "#7a9cc6", "RNC": "#9e9e9e", "FS": "#fff3c4", "FS
 HATCH = {"FS/FA": "//", "FS/RNC": "..", "FS/NC": "\\\\"}
 HATCH_COLOR = {"FS/FA": "#d9c7b8", "FS/RNC": "#6b5a2a", "FS/NC": "#4a6f95"}
 SYMBOL = {"h_min": r"$\hat h_{min}$", "d23": r"$\hat d_{23}^{\,0}$"}
+CAPTION_PT = 7          # caption font size (points); DejaVu Sans averages 0.55 em a character
 
 
 def figure_name(name):
@@ -45,7 +47,7 @@ def new_canvas(figsize, caption):
     """An empty figure with its caption along the bottom."""
     fig = Drawing(figsize=figsize)
     if caption:
-        fig.text(0.01, 0.005, caption, fontsize=7, ha="left", va="bottom", wrap=True)
+        fig.text(0.01, 0.005, caption, fontsize=CAPTION_PT, ha="left", va="bottom", wrap=True)
     return fig
 
 
@@ -60,8 +62,18 @@ def legend_beside(ax, **kw):
     return ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0, **kw)
 
 
+def caption_room(fig, caption):
+    """The fraction of the figure's height its wrapped caption takes (lines estimated from its
+    length, so that a long caption never runs into the axis labels above it)."""
+    if not caption:
+        return 0.0
+    width, height = fig.get_size_inches()
+    lines = math.ceil(len(caption) * 0.55 * CAPTION_PT / 72 / (0.97 * width))
+    return min(0.4, (lines * 1.25 * CAPTION_PT / 72 + 0.12) / height)
+
+
 def finish(fig, caption):
-    fig.tight_layout(rect=(0, 0.05 if caption else 0, 1, 1))
+    fig.tight_layout(rect=(0, caption_room(fig, caption), 1, 1))
     return fig
 
 
@@ -415,7 +427,7 @@ def _errors_panel(ax, e):
             ax.semilogy(g["St"], (g[col] - g[f"{col}_exact"]).abs().clip(lower=1e-16), ls=ls,
                         color=MODEL_COLOR[model], label=rf"{model}: $|e_{{{col[1:]}}}$ error$|$")
     ax.set(xlabel=r"$St$", ylabel="absolute error",
-           title=f"{figure_name(e['scene'].iloc[0])} scene:\n$e$ against the exact model")
+           title=f"{figure_name(e['scene'].iloc[0])}:\n$e$ against the exact model")
     ax.legend(fontsize=6.5)
 
 
