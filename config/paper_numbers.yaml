@@ -70,7 +70,7 @@
   tolerance: 0.05
   how: {kind: transition, scene: {h_min: 0.05, e_dry: 1.0, hf23: 1.0}, lo: 4.0, hi: 6.0}
   expect: reproduced
-  note: "converged 4.7554; the RK2 reading stopped at T = 20 gives 4.98"
+  note: "converged 4.7554; the RK2 reading stopped at T = 20 gives 4.98, run to T = 150 it gives 4.78 (figures/paper_method_scan.csv)"
 - id: fig06.St_FA_RNC
   source: "§5.1, figure 6"
   quoted: 4.8
