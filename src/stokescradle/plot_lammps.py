@@ -49,32 +49,33 @@ def _legend(fig, df):
                 matplotlib.lines.Line2D([], [], ls="", marker="s", mfc="w", mec="#d9a400", mew=1.6,
                                         label="LAMMPS outcome (fill)"),
                 matplotlib.lines.Line2D([], [], ls="", marker="x", color="#e41a1c", mew=2.0, label="LAMMPS wrong")]
-    fig.legend(handles=handles, loc="upper center", ncol=len(handles), fontsize=7.5, frameon=False,
-               bbox_to_anchor=(0.5, 0.995))
+    handles += [matplotlib.lines.Line2D([], [], color="k", lw=1.2, label="exact model, (5.11) for the pair")]
+    handles += [matplotlib.lines.Line2D([], [], ls="", mfc="none", ms=5, **st) for st in LAW_STYLE.values()]
+    # above the panels, for the maps and the bottom row alike: inside a panel it would cover data
+    fig.legend(handles=handles, loc="upper center", ncol=(len(handles) + 1) // 2, fontsize=7.5, frameon=False,
+               bbox_to_anchor=(0.5, 0.998))
 
 
 def _pair(ax, d):
     ex = d[d["law"] == "exact"]
-    ax.plot(ex["St"], ex["e12"], "k-", lw=1.2, label="exact, (5.11)")
+    ax.plot(ex["St"], ex["e12"], "k-", lw=1.2)
     for law, st in LAW_STYLE.items():
         g = d[d["law"] == law]
         ax.plot(g["St"], g["e12"], ls="", ms=5, mfc="none", **st)
     ax.set(xscale="log", xlabel=r"$St$", ylabel=r"$e_{wet}$", ylim=(-0.02, 1.0),
            title="isolated pair: wet restitution")
-    ax.legend(fontsize=6.5, loc="upper left")
 
 
 def _line(ax, d, cfg):
     ex = d[d["law"] == "exact"]
-    ax.plot(ex["St"], ex["e23"], "k-", lw=1.2, label=r"exact $e_{23}$")
+    ax.plot(ex["St"], ex["e23"], "k-", lw=1.2)
     for law, st in LAW_STYLE.items():
         g = d[d["law"] == law]
-        ax.plot(g["St"], g["e23"], ls="", ms=5, mfc="none", **dict(st, label=None))
+        ax.plot(g["St"], g["e23"], ls="", ms=5, mfc="none", **st)
     ax.set(xlabel=r"$St$", ylabel=r"$e_{23}$", ylim=(-0.02, 1.0),
            title=f"simultaneous collision ({cfg['figure'].replace('fig0', 'figure ')}'s scene,\n"
                  + r"$\hat h_{min}$" + f" = {cfg['scene']['h_min']:g}, "
                  + r"$e_{dry}$" + f" = {cfg['scene']['e_dry']:g})")
-    ax.legend(fontsize=6.5, loc="upper left")
 
 
 def _convergence(ax, c):
@@ -116,7 +117,7 @@ def comparison(df, exact_maps, y_names, line_cfg, caption=None):
     _line(axes[1], df[df["panel"] == "line"], line_cfg)
     _convergence(axes[2], df[df["panel"] == "convergence"])
     _cost(axes[3], df[df["panel"] == "cost"], df[df["panel"] == "mpi"])
-    fig.tight_layout(rect=(0, 0.05 if caption else 0, 1, 0.975))
+    fig.tight_layout(rect=(0, 0.05 if caption else 0, 1, 0.96))
     return fig
 
 
