@@ -34,10 +34,10 @@ def test_si_prints_seconds_and_metres_per_second_for_si_input(capsys):
     code, out, err = _main(capsys, "simulate", *CHROME, "--St", "8", "--si", "--json")
     d = json.loads(out)
     v = 8.0 * 6 * math.pi * 5.1 * 0.00635 ** 2 / 0.0328
-    assert code == 0 and err == [] and d["St"] == pytest.approx(8.0)
+    assert code == 0 and len(err) == 1 and err[0].startswith("warning: p_d = ") and d["St"] == pytest.approx(8.0)
     assert d["si"]["first_contact_s"]["23"] == pytest.approx(2.16932923 * 180e-6 / v, rel=1e-8)
     assert d["si"]["velocities_m_s"][0] == pytest.approx((1 - d["e23"]) / 3 * v, rel=1e-9)
-    assert d["regime"]["largest"] == "h_b" and d["regime"]["failures"] == []
+    assert d["regime"]["largest"] == "h_b" and d["regime"]["failures"] == [err[0].removeprefix("warning: ")]
     code, out, _ = _main(capsys, "simulate", *CHROME, "--St", "8", "--si")
     assert "first contact: 12 at " in out and " m/s; end at " in out and "regime: t_h/t_s = not checked (no E, nu)" in out
 
@@ -45,15 +45,16 @@ def test_si_prints_seconds_and_metres_per_second_for_si_input(capsys):
 def test_a_failed_assumption_is_a_warning_line_on_stderr(capsys):
     code, out, err = _main(capsys, "simulate", "--preset", "fig17-chrome", "--St", "3")
     assert code == 0 and out.startswith("RNC (reverse Newton's cradle")
-    assert err == ["warning: hf23/a = 0.242 > 0.1: the film is not thin against the reduced radius a, as the "
-                   "lubrication force (2.2) assumes (§2)"]
+    assert err[0] == ("warning: hf23/a = 0.242 > 0.1: the film is not thin against the reduced radius a, as the "
+                      "lubrication force (2.2) assumes (§2)")
+    assert len(err) == 2 and err[1].startswith("warning: p_d = ") and err[1].endswith("(§6.2)")
 
 
 def test_sigma_gives_the_capillary_check(capsys):
     args = ["--radius", "2e-3", "--density", "2500", "--viscosity", "1e-3", "--h12-0", "1e-5", "--h-b", "1e-6",
             "--v1-0", "1", "--sigma", "0.073"]
     code, out, err = _main(capsys, "simulate", *args)
-    assert code == 0 and len(err) == 1 and err[0].startswith("warning: Ca = 4.11 < 10") and "§6.1" in err[0]
+    assert code == 0 and len(err) == 2 and err[0].startswith("warning: Ca = 4.11 < 10") and "§6.1" in err[0]
 
 
 def _refused(capsys, *args):
@@ -134,4 +135,4 @@ def test_the_readme_si_example_is_what_the_command_prints(capsys):
     code, out, err = _main(capsys, *args)
     lines = shown.strip("\n").splitlines()
     assert code == 0 and out.splitlines() == [x for x in lines if not x.startswith("warning:")]
-    assert err == [x for x in lines if x.startswith("warning:")] and len(err) == 1
+    assert err == [x for x in lines if x.startswith("warning:")] and len(err) == 2

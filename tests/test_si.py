@@ -100,18 +100,34 @@ def test_a_soft_solid_warns_with_section_6_4():
     assert reg.t_h_over_t_s == pytest.approx((1100 ** 2 * (2 * (1 - 0.2 ** 2) / (math.pi * 1e6)) ** 2) ** 0.2 * 1e-3 / 2e-5)
 
 
-def test_the_papers_two_sphere_sets_pass_every_check():
-    with warnings.catch_warnings():
-        warnings.simplefilter("error")
-        for name in ("fig16-chrome", "fig16-stainless"):
-            assert PRESETS[name].at_St(3.0).regime().failures == ()
+def test_the_papers_two_sphere_sets_pass_every_check_but_cavitation():
+    """Donahue et al.'s oils (5.1 and 12 Pa s) make a rebound suction of 2e7 Pa, two hundred
+    atmospheres: cavitation may occur (§6.2), which §6.4 names as a possible cause of the
+    experiments' boundaries lying at lower St than the model's."""
+    for name in ("fig16-chrome", "fig16-stainless"):
+        reg = PRESETS[name].at_St(3.0).regime(warn=False)
+        assert len(reg.failures) == 1 and reg.failures[0].startswith("p_d = 2.") and "(§6.2)" in reg.failures[0]
+        assert reg.p_d > 100 * 101325.0
+
+
+def test_the_rebound_suction_of_section_6_2_and_its_cavitation_warning():
+    """§6.2's example: h = 3 um, |v_r| = 1 m/s, a = 1e-3 m (the reduced radius: spheres of 2 mm),
+    water, |p_d| = 3 mu a v_r / h^2 = 3.3e5 Pa, "approximately 3 atm"; a thousand times less
+    viscous, 333 Pa, no warning."""
+    water = Physical(radius=2e-3, density=2500, viscosity=1e-3, h12_0=100e-6, h_b=3e-6, v1_0=1.0)
+    reg = water.regime(warn=False)
+    assert reg.p_d == pytest.approx(3 * 1e-3 * 1e-3 * 1.0 / 3e-6 ** 2, rel=1e-12)
+    assert reg.p_d / 101325.0 == pytest.approx(3.29, abs=0.01)
+    assert [f for f in reg.failures if f.startswith("p_d")] and "cavitate" in reg.failures[-1]
+    light = Physical(radius=2e-3, density=2500, viscosity=1e-6, h12_0=100e-6, h_b=3e-6, v1_0=1.0)
+    assert not [f for f in light.regime(warn=False).failures if f.startswith("p_d")]
 
 
 def test_regime_without_warn_reports_but_warns_nothing():
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         reg = PRESETS["fig17-chrome"].at_St(3.0).regime(warn=False)
-    assert len(reg.failures) == 1 and reg.summary()["failures"] == list(reg.failures)
+    assert len(reg.failures) == 2 and reg.summary()["failures"] == list(reg.failures)
 
 
 GOOD = dict(radius=2e-3, density=2500.0, viscosity=0.1, h12_0=1e-4, v1_0=1.0, h_b=1e-6)

@@ -23,9 +23,11 @@ the reduced radius of a pair (§4), ``h`` the gap between the solid surfaces.
   transition, 6.4) at v_r, those that are given; the largest applies (§6.3), and the report says
   by what factor it exceeds the next.
 * p_d (6.1): the largest suction on the rebound, 3 mu a v_r / h**2 at h = the largest rebound
-  length with v_r = e_dry v1_0 (§6.2, h << h12_0).  Above the ambient pressure cavitation may
-  occur; §6.2 argues that the resistance remains, as the model keeps it, so it is reported, not
-  warned about.
+  length with v_r = e_dry v1_0 (§6.2, h << h12_0).  Above the ambient pressure (P_AMBIENT, one
+  atmosphere) the absolute pressure in the gap would fall below the liquid's vapour pressure, and
+  cavitation may occur (§6.2; its example, water at 1 m/s, gives about 3 atm).  The model keeps the
+  full viscous resistance on the rebound, which §6.2 argues for (Donahue et al. 2010a; Marston et
+  al. 2011), but it is an assumption that may fail there: warned about.
 """
 from __future__ import annotations
 
@@ -36,6 +38,7 @@ from dataclasses import dataclass
 CA_MIN = 10.0
 THIN_MAX = 0.1
 TH_TS_MAX = 0.1
+P_AMBIENT = 101325.0
 
 
 class RegimeWarning(UserWarning):
@@ -116,5 +119,8 @@ def report(ph) -> Regime:
     if t_h is not None and t_h / t_s > TH_TS_MAX:
         failures.append(f"t_h/t_s = {t_h / t_s:.3g} > {TH_TS_MAX:g}: the solid contact is not short against the "
                         "film's squeeze time, as the instantaneous rebound assumes (§3, §6.4)")
+    if p_d > P_AMBIENT:
+        failures.append(f"p_d = {p_d:.3g} Pa > {P_AMBIENT:g} Pa (1 atm): the rebound's suction may cavitate the "
+                        "film, whose full viscous resistance the model keeps (§6.2)")
     return Regime(St=ph.St, Ca=Ca, h_over_a=h_over_a, t_h=t_h, t_s=t_s, rebound=rebound, p_d=p_d,
                   failures=tuple(failures))
