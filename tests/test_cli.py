@@ -54,7 +54,8 @@ def test_sigma_gives_the_capillary_check(capsys):
     args = ["--radius", "2e-3", "--density", "2500", "--viscosity", "1e-3", "--h12-0", "1e-5", "--h-b", "1e-6",
             "--v1-0", "1", "--sigma", "0.073"]
     code, out, err = _main(capsys, "simulate", *args)
-    assert code == 0 and len(err) == 2 and err[0].startswith("warning: Ca = 4.11 < 10") and "§6.1" in err[0]
+    assert code == 0 and out.startswith(("NC", "FA", "RNC", "FS")) and len(err) == 2
+    assert err[0].startswith("warning: Ca = 4.11 < 10") and "§6.1" in err[0]
 
 
 def _refused(capsys, *args):

@@ -153,3 +153,21 @@ def test_snakemake_n_refuses_an_infinite_grid_end_naming_the_key(tmp_path):
                          env=dict(os.environ, PYTHONPATH=str(ROOT / "src")))
     assert run.returncode != 0
     assert "figures.fig05.St.stop = inf is out of range" in run.stdout + run.stderr
+
+
+@pytest.mark.parametrize("change, match", [
+    (lambda c: c["lammps"]["maps"]["fig08"].update(y=[0.02, 0.1]),
+     r"^lammps.maps.fig08.y: h_min = 0.1 is out of range: the calibrated stock law needs h_min < 0.0997024"),
+    (lambda c: c["lammps"]["numerics"].update(steps_per_contact=5),
+     r"^lammps.numerics: steps_per_contact = 5 is out of range"),
+    (lambda c: c["lammps_gas"]["gas"].update(t_end=1000.0),
+     r"^lammps_gas.gas: t_end = 1000.0 is out of range: .* at most 2e\+09 particle-steps"),
+])
+def test_what_only_the_lammps_decks_refuse_is_refused_before_a_run(change, match):
+    """Each passes the schema (the LAMMPS rule would fail only after hundreds of runs, or a gas
+    run of an hour): the decks' own checks at `snakemake -n`, by key path."""
+    from stokescradle.config_check import check_scenes
+    cfg = copy.deepcopy(yaml.safe_load((ROOT / "config" / "config.yaml").read_text()))
+    change(cfg)
+    with pytest.raises(ValueError, match=match):
+        check_scenes(cfg)

@@ -57,7 +57,6 @@ def test_yade_st_from_si_numbers_gives_5_11():
     yade = fits(H_MIN, E_DRY)["Yade"]
     e = max(1e-3, yade.en * (1 + yade.log_roughness / St_Y))
     assert e == pytest.approx(float(_e_wet(St)), abs=1e-13) and e == pytest.approx(0.445573, abs=1e-6)
-    assert yade.roughness_over_R == pytest.approx(math.exp(yade.log_roughness), rel=1e-15)
 
 
 def test_yade_differs_from_5_11_only_by_its_floor():

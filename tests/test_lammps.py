@@ -61,6 +61,10 @@ def test_a_sphere_against_a_wall_gives_5_11_at_its_own_St():
     r = driver.simulate_chain(10.0, radii=(1.0, inf), masses=(1.0, inf), h_min=0.05, e_dry=0.9)
     assert r.certified and r.outcome == "FS" and r.velocities[1] == 0.0
     assert r.e12 == pytest.approx(float(pw.e12(10.0, 0.05, 0.9)), abs=5e-4) and r.velocities[0] == -r.e12
+    moving = driver.simulate_chain(10.0, radii=(1.0, inf), masses=(1.0, inf), velocities=(0.5, -0.5), h_min=0.05,
+                                   e_dry=0.9)
+    assert moving.velocities[1] == -0.5 and moving.e12 == pytest.approx(r.e12, abs=1e-6)     # Galilean
+    assert moving.velocities[0] == pytest.approx(-0.5 - moving.e12, abs=1e-11)
 
 
 @pytest.mark.parametrize("St", [8.0, 20.0])
@@ -156,10 +160,12 @@ def test_the_gas_starts_apart_with_unit_rms_relative_speed_and_cools():
     g = gas.Gas(n_side=3, t_end=1.0, n_out=2)
     x, v = gas.initial(g)
     d = x[:, None, :] - x[None, :, :]
+    d -= g.box * np.round(d / g.box)                               # the nearest periodic image
     gaps = np.sqrt((d ** 2).sum(-1))[np.triu_indices(g.N, 1)] - 2.0
     assert gaps.min() > gas.FILM                                    # no film wetted at the start
     rel = (v[:, None, :] - v[None, :, :])[np.triu_indices(g.N, 1)]
     assert np.abs(v.sum(0)).max() < 1e-12 and np.mean((rel ** 2).sum(-1)) == pytest.approx(1.0, rel=1e-12)
     series, steps, _ = gas.cool(g)
-    assert series["ke"].iloc[0] == 1.0 and (np.diff(series["ke"]) <= 0).all() and steps > 0
+    assert series["ke"].iloc[0] == 1.0 and (np.diff(series["ke"]) <= 0).all()
+    assert len(series) == g.n_out + 1 and series["t"].iloc[-1] == pytest.approx(g.t_end, rel=1e-3)
     assert gas.haff_time([1.0, 2.0], [0.25, 1 / 9]) == pytest.approx(1.0, rel=1e-12)

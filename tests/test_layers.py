@@ -9,7 +9,7 @@ import pytest
 
 PKG = pathlib.Path(__file__).resolve().parents[1] / "src/stokescradle"
 LAYERS = [
-    ("settings", {"validate", "params", "jit", "layout", "state", "result", "regime"}),
+    ("settings", {"validate", "params", "jit", "layout", "state", "result", "regime", "names"}),
     ("physics", {"system", "pairwise"}),
     ("solvers", {"integrate", "phases", "machine"}),
     ("API", {"runner", "outcome", "batch", "rk2", "scipy_stepper", "sequential", "soft", "models", "lammps"}),
@@ -20,7 +20,7 @@ LAYERS = [
     ("outputs", {"build", "docblocks", "render", "notebook_reads", "cli", "__main__"}),
 ]
 LEVEL = {m: i for i, (_, mods) in enumerate(LAYERS) for m in mods}
-STANDALONE = {"io", "render", "notebook_reads", "checktable", "scores", "validate", "regime"}   # no package imports
+STANDALONE = {"io", "render", "notebook_reads", "checktable", "scores", "validate", "regime", "names"}   # no package imports
 
 
 def _top(path):

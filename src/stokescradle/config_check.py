@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import math
 
+from .lammps import deck, gas
 from .params import Collision, resolve_Pg
 from .scenes import grid, scene_kwargs
 from .validate import finite
@@ -75,6 +76,37 @@ def _lammps(cfg, figures, solver):
     cv = cfg["convergence"]
     collisions("lammps.convergence", dict(h_min=cv["h_min"], e_dry=cv["e_dry"]), solver, [cv["St"]])
     collisions("lammps.mpi", cfg["mpi"], solver)
+    _lammps_numerics(cfg, figures)
+
+
+def _named(path, make, *args, **kw):
+    """``make(*args, **kw)``, its refusal prefixed with the key path."""
+    try:
+        return make(*args, **kw)
+    except (TypeError, ValueError) as err:
+        raise ValueError(f"{path}: {err}") from None
+
+
+def _lammps_numerics(cfg, figures):
+    """What only the LAMMPS decks refuse: their numerics, and the calibrated stock law's h_min
+    (below 0.0997024, :func:`stokescradle.lammps.deck.calibrated_inner`) at every h_min it runs."""
+    _named("lammps.numerics", deck.Numerics, **cfg["numerics"])
+    _named("lammps.pair.numerics", deck.Numerics, **dict(cfg["numerics"], **cfg["pair"].get("numerics", {})))
+    h_mins = {"lammps.pair.h_min": [cfg["pair"]["h_min"]], "lammps.line.scene.h_min": [cfg["line"]["scene"]["h_min"]]}
+    for fig, m in cfg["maps"].items():
+        f = figures[fig]
+        if f["y"]["name"] == "h_min":
+            h_mins[f"lammps.maps.{fig}.y"] = m["y"]
+        else:
+            h_mins[f"figures.{fig}.scene.h_min"] = [f["scene"]["h_min"]]
+    for path, values in h_mins.items():
+        for h in values:
+            _named(path, deck.calibrated_inner, h)
+
+
+def lammps_gas(cfg):
+    """The gas of config ``lammps_gas`` as the package's :class:`stokescradle.lammps.gas.Gas`."""
+    _named("lammps_gas.gas", gas.Gas, **cfg["gas"])
 
 
 def check_scenes(config):
@@ -83,3 +115,4 @@ def check_scenes(config):
     for name, f in config["figures"].items():
         _figure(name, f, solver)
     _lammps(config["lammps"], config["figures"], solver)
+    lammps_gas(config["lammps_gas"])

@@ -18,6 +18,7 @@ import re
 import pandas as pd
 
 from .checktable import to_markdown
+from .names import figure_name
 from .scores import convergence_order, lammps_summary, wrong_fraction
 
 MARKER = re.compile(r"(<!-- build:(?P<name>[a-z0-9-]+) -->\n)(?P<body>.*?)(<!-- /build:(?P=name) -->)", re.S)
@@ -81,7 +82,7 @@ def _lammps(lm):
     s = lammps_summary(lm)
     s = s[s["scene"] != "pair"]
     lines = ["| scene | set-up | points | wrong outcomes | largest e23 error |", "|---|---|---|---|---|"]
-    lines += [f"| {re.sub('^fig0?', 'figure ', r.scene)} | {SET_UP[r.law]} | {r.points} | "
+    lines += [f"| {figure_name(r.scene)} | {SET_UP[r.law]} | {r.points} | "
               f"{int(r.wrong)} | {r.e23_error:.2g} |" for r in s.itertuples()]
     return "\n".join(lines) + "\n"
 

@@ -12,7 +12,7 @@ formulas are the REDUCED radius and mass of a pair of equal spheres: a = radius 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 
 import numpy as np
 

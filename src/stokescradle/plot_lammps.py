@@ -4,6 +4,7 @@ from __future__ import annotations
 import matplotlib.lines
 import matplotlib.patches
 
+from .names import figure_name
 from .plotting import FILL, finish, map_regions, new_canvas, new_figure
 
 LAW_STYLE = {"paper": dict(color="#1b9e77", marker="o", label="LAMMPS, the paper's law (plugin)"),
@@ -11,7 +12,6 @@ LAW_STYLE = {"paper": dict(color="#1b9e77", marker="o", label="LAMMPS, the paper
              "stock-calibrated": dict(color="#7570b3", marker="^", label="LAMMPS stock, calibrated to (5.11)")}
 TITLE = {"paper": "the paper's law (plugin)", "stock": "stock granular + lubricate",
          "stock-calibrated": "stock, calibrated to (5.11)"}
-SCENE = {"fig08": "figure 8", "fig14": "figure 14", "fig15": "figure 15"}
 
 
 def _points(ax, d):
@@ -34,7 +34,7 @@ def _maps(fig, gs, df, exact_maps, y_names):
             d = m[(m["scene"] == sc) & (m["law"] == law)]
             _points(ax, d)
             wrong = int((d["outcome"] != d["exact_outcome"]).sum())
-            ax.set_title(f"{SCENE[sc]}'s scene, {TITLE[law]}:\n{wrong} of {len(d)} outcomes wrong", fontsize=8.5)
+            ax.set_title(f"{figure_name(sc)}'s scene, {TITLE[law]}:\n{wrong} of {len(d)} outcomes wrong", fontsize=8.5)
             if j:
                 ax.set_ylabel("")
             if i < len(LAW_STYLE) - 1:
@@ -73,7 +73,7 @@ def _line(ax, d, cfg):
         g = d[d["law"] == law]
         ax.plot(g["St"], g["e23"], ls="", ms=5, mfc="none", **st)
     ax.set(xlabel=r"$St$", ylabel=r"$e_{23}$", ylim=(-0.02, 1.0),
-           title=f"simultaneous collision ({cfg['figure'].replace('fig0', 'figure ')}'s scene,\n"
+           title=f"simultaneous collision ({figure_name(cfg['figure'])}'s scene,\n"
                  + r"$\hat h_{min}$" + f" = {cfg['scene']['h_min']:g}, "
                  + r"$e_{dry}$" + f" = {cfg['scene']['e_dry']:g})")
 
@@ -121,7 +121,6 @@ def comparison(df, exact_maps, y_names, line_cfg, caption=None):
     return fig
 
 
-
 def gas(df, N, caption=None):
     """The wet granular gas: KE / KE0 against t with Haff's law, the clusters, the cost."""
     fig, axes = new_figure((12.0, 4.4), caption, ncols=3)
@@ -134,13 +133,13 @@ def gas(df, N, caption=None):
         axes[0].plot(g["t"], g["ke"], **kw)
         axes[1].plot(g["t"], g["clusters"] / N, **kw)
         if ranks == 1:
-            tau = r.loc[(law, 1), "tau"]
+            tau = r.loc[(law, 1), "tau"]          # the schema puts 1 among the ranks
             axes[0].plot(g["t"], (1 + g["t"] / tau) ** -2, ":", color=st["color"], lw=1,
                          label=rf"Haff, $\tau$ = {tau:.2f}")
-    axes[0].set(yscale="log", xlabel=r"$t$ (lj: $a / V$)", ylabel=r"$E_k / E_{k,0}$",
+    axes[0].set(yscale="log", xlabel=r"$t$ (lj: $R / V$)", ylabel=r"$E_k / E_{k,0}$",
                 title="cooling of the wet granular gas")
     axes[0].legend(fontsize=6.5, loc="lower left")
-    axes[1].set(xlabel=r"$t$ (lj: $a / V$)", ylabel="clusters / spheres", ylim=(0, 1.05),
+    axes[1].set(xlabel=r"$t$ (lj: $R / V$)", ylabel="clusters / spheres", ylim=(0, 1.05),
                 title="clustering (spheres joined by overlapping films)")
     axes[1].legend(fontsize=6.5, loc="lower left")
     runs = r.reset_index()

@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import io
 import math
-import re
 
 import matplotlib
 import matplotlib.lines
@@ -18,20 +17,14 @@ from matplotlib.figure import Figure
 from matplotlib.patches import PathPatch
 from matplotlib.path import Path
 
+from .names import SYMBOL, figure_name
 from .scores import wrong_fraction
 
 FILL = {"FA": "#222222", "NC": "#7a9cc6", "RNC": "#9e9e9e", "FS": "#fff3c4", "FS/FA": "#5a3d2b",
         "FS/NC": "#cfe3f5", "FS/RNC": "#e3d2a5", "undetermined": "#e41a1c"}
 HATCH = {"FS/FA": "//", "FS/RNC": "..", "FS/NC": "\\\\"}
 HATCH_COLOR = {"FS/FA": "#d9c7b8", "FS/RNC": "#6b5a2a", "FS/NC": "#4a6f95"}
-SYMBOL = {"h_min": r"$\hat h_{min}$", "d23": r"$\hat d_{23}^{\,0}$"}
 CAPTION_PT = 7          # caption font size (points); DejaVu Sans averages 0.55 em a character
-
-
-def figure_name(name):
-    """A scene id as a reader of the paper writes it: "fig08" -> "figure 8", "d23" -> its symbol."""
-    name = re.sub(r"\bfig(\d+)", lambda m: f"figure {int(m[1])}", name)
-    return re.sub(r"\bd23\b", lambda m: SYMBOL["d23"], name)
 
 
 class Drawing(Figure):

@@ -6,8 +6,8 @@ Every group is taken at the impact (v_r = v1_0, sphere 1's speed when the films 
 the reduced radius of a pair (§4), ``h`` the gap between the solid surfaces.
 
 * St = m v1_0 / (6 pi mu a**2) (§4).
-* Ca = 3 mu a v_r / (sigma h) (§2, §6.1), viscous over capillary force, at h = h12_0: the smallest
-  value on the approach (h only shrinks after).  It fails below CA_MIN = 10: the capillary force
+* Ca = 3 mu a v_r / (sigma h) (§2, §6.1), viscous over capillary force, at h = h12_0 and v_r =
+  v1_0, when the films first touch (later h is smaller, but so is v_r, most near St_c and St_s).  It fails below CA_MIN = 10: the capillary force
   is then more than a tenth of the viscous one, which the model leaves out (§6.1's water example,
   Ca about 4, is "perhaps not dominant").  Near St_s the rebound is slow and Ca smaller still
   (§6.1); that is not checked.  Without a surface tension (``sigma`` None) there is no check.

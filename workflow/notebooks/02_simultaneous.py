@@ -20,7 +20,6 @@
 # The workflow's table of figure 3, drawn by the package.
 
 # %%
-import numpy as np
 from IPython.display import Markdown
 
 from stokescradle import simulate

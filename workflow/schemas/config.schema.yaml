@@ -318,9 +318,9 @@ properties:
           phi: {type: number, minimum: 0.01, maximum: 0.3}
           t_end: {type: number, minimum: 0.001, maximum: 1000}
           n_out: {type: integer, minimum: 1, maximum: 100}
-          seed: {type: integer, minimum: 1}
+          seed: {type: integer, minimum: 1, maximum: 2147483648}
           steps_per_contact: {type: integer, minimum: 10, maximum: 1000}
           overlap: {type: number, minimum: 0.001, maximum: 0.5}
       laws: {type: array, minItems: 1, uniqueItems: true, items: {enum: [paper, stock]}}
-      ranks: {type: array, minItems: 1, uniqueItems: true, items: {type: integer, minimum: 1, maximum: 4}}
+      ranks: {type: array, minItems: 1, uniqueItems: true, contains: {const: 1}, items: {type: integer, minimum: 1, maximum: 4}}
       caption: {$ref: "#/definitions/caption"}

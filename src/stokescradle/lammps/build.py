@@ -17,6 +17,7 @@ import os
 import shutil
 import subprocess
 import sys
+import threading
 from pathlib import Path
 
 from .. import jit
@@ -78,7 +79,7 @@ def plugin(force: bool = False) -> Path:
         return out
     cmd = [compiler(), *FLAGS, *(f"-I{p}" for p in includes()), *(str(PLUGIN_DIR / s) for s in SOURCES)]
     out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_suffix(f".{os.getpid()}.tmp")
+    tmp = out.with_suffix(f".{os.getpid()}-{threading.get_ident()}.tmp")   # one per build, also in threads
     try:
         done = subprocess.run(cmd + ["-o", str(tmp)], capture_output=True, text=True, timeout=TIMEOUT)
     except subprocess.TimeoutExpired:

@@ -14,13 +14,17 @@ A deck is the recipe a DEM user takes home: ``lmp -in in.wet`` runs it and print
   hf.  Its ``h_in`` is h_min as a user would set it, any fraction of the film, or per pair the
   one that matches (5.11) (:func:`calibrated_inner`).  ``lubricate`` needs one radius for all spheres.
 
-Units are LAMMPS's ``lj`` on sphere 1: length R_1, mass M_1, speed V (the first pair's initial
-closing speed), so time R_1 / V and viscosity M_1 V / R_1^2.  The first pair's film is
+Units are LAMMPS's ``lj`` on sphere 1: length R_1, mass M_1, speed V (the velocity unit of the
+chain's ``velocities``: the first pair's initial closing speed with the default ones), so time
+R_1 / V and viscosity M_1 V / R_1^2.  The first pair's film is
 ``film`` R_1 long (0.1 times the smallest radius over the thickest film): in a line the lubrication
 force depends only on the gap, so the dimensionless result (St, the ratios, h_min / hf, e_dry)
 does not depend on it.  The contact's stiffness is set by the largest ``overlap`` (a fraction of
-h_min) at the chain's largest relative speed, kn = m* (v / (overlap h_min))^2, and the step by
-``steps_per_contact`` steps in the shortest dry contact t_c = pi / (omega_0 sqrt(1 - zeta^2)).
+h_min) at a reference speed v, the spread of the initial velocities (at least V), kn = m* (v /
+(overlap h_min))^2 (a light sphere struck by a heavy one can close faster, up to about twice v,
+and overlap more), and the step by ``steps_per_contact`` steps in the shortest dry contact
+t_c = pi / (omega_0 sqrt(1 - zeta^2)) (:func:`contact`).  A moving wall moves at its speed
+(``fix move linear``).
 
 The run stops (``fix halt``, checked every ``check_every`` steps) when every pair is settled:
 out of its film and opening, or in its film, off contact and at rest (|v_r| < v_rest V); or
@@ -38,6 +42,7 @@ import numpy as np
 
 from .. import __version__
 from .. import pairwise as pw
+from ..params import Chain
 from ..result import pair_names
 from ..system.geometry import pairs
 from ..validate import check, choice, count, number
@@ -121,6 +126,18 @@ def _inner(inner, h_min, hf):
 WALL = 1e6
 
 
+def contact(m, h_min, e_dry, overlap, v_ref, steps_per_contact):
+    """(kn, dt) of linear spring-dashpot contacts of reduced masses ``m`` and contact gaps
+    ``h_min`` (arrays, or scalars): the stiffness that keeps the largest overlap at ``v_ref`` to
+    ``overlap`` h_min, and the step that puts ``steps_per_contact`` steps in the shortest contact
+    t_c = pi / (omega_0 sqrt(1 - zeta^2)), zeta = -ln e / sqrt(pi^2 + ln^2 e) (e = e_dry exactly)."""
+    m, h_min, e = np.asarray(m, float), np.asarray(h_min, float), np.asarray(e_dry, float)
+    kn = m * (v_ref / (overlap * h_min)) ** 2
+    zeta = -np.log(e) / np.sqrt(np.pi ** 2 + np.log(e) ** 2)
+    t_c = np.pi / (np.sqrt(kn / m) * np.sqrt(1.0 - zeta ** 2))
+    return kn, float(np.min(t_c)) / steps_per_contact
+
+
 def layout(chain, numerics: Numerics) -> dict:
     """The scene in LAMMPS units: per sphere radius, mass, x, u (a wall as the atom of
     :data:`WALL`); per pair film hf, contact gap h_min, reduced mass, stiffness kn, e_dry; the
@@ -137,12 +154,9 @@ def layout(chain, numerics: Numerics) -> dict:
     v_ref = max(1.0, float(u.max() - u.min()))
     h_min = np.asarray(chain.h_min, float) * unit
     e = np.asarray(chain.e_dry, float)
-    kn = g["m"] * (v_ref / (numerics.overlap * h_min)) ** 2
-    zeta = -np.log(e) / np.sqrt(np.pi ** 2 + np.log(e) ** 2)
-    t_c = np.pi / (np.sqrt(kn / g["m"]) * np.sqrt(1.0 - zeta ** 2))
+    kn, dt = contact(g["m"], h_min, e, numerics.overlap, v_ref, numerics.steps_per_contact)
     mu = g["m"][0] / (6.0 * np.pi * g["a"][0] ** 2 * chain.St)
-    return dict(R=R, M=M, x=x, u=u, hf=films * unit, h_min=h_min, m=g["m"], kn=kn, e=e, mu=mu, unit=unit,
-                dt=float(t_c.min()) / numerics.steps_per_contact)
+    return dict(R=R, M=M, x=x, u=u, hf=films * unit, h_min=h_min, m=g["m"], kn=kn, e=e, mu=mu, unit=unit, dt=dt)
 
 
 def number_text(x) -> str:
@@ -164,7 +178,7 @@ def _header(chain, law, lay, numerics, inner) -> list:
         f"# law {law_line}",
         "# run:  lmp -in in.wet" + (" -var plugin $(python -m stokescradle lammps build)" if law == "paper" else ""),
         "#       (or mpiexec -np 2 lmp -in in.wet ...); prints e of each pair and one RESULT line",
-        "# units lj on sphere 1: length R_1, mass M_1, speed V (the 1-2 closing speed), time R_1/V,",
+        "# units lj on sphere 1: length R_1, mass M_1, speed V (the unit of the velocities), time R_1/V,",
         "#   viscosity M_1 V / R_1^2.  In SI, for a sphere 1 of R_1 [m], M_1 [kg] at V [m/s]: t [s] = t_lj R_1/V,",
         "#   v [m/s] = v_lj V, x [m] = x_lj R_1, mu [Pa s] = mu_lj M_1 V / R_1^2, kn [N/m] = kn_lj M_1 V^2 / R_1^2.",
         f"# the 1-2 film is {_f(lay['unit'])} R_1 here; in a line the result depends on St, the ratios, h_min/hf and",
@@ -191,9 +205,10 @@ def _atoms(chain, lay) -> list:
     for i in range(N):
         lines += [f"create_atoms {i + 1} single {_f(lay['x'][i])} 0 0",
                   f"set atom {i + 1} diameter {_f(2 * R[i])} mass {_f(lay['M'][i])} vx {_f(lay['u'][i])}"]
-    moving = N - 1 if chain.wall else N
-    return lines + [f"group mobile id 1:{moving}" + ("   # the wall (the last atom) keeps its speed" if chain.wall
-                                                       else "")]
+    if not chain.wall:
+        return lines + [f"group mobile id 1:{N}"]
+    return lines + [f"group mobile id 1:{N - 1}", f"group wall id {N}",
+                    f"fix wall wall move linear {_f(lay['u'][-1])} 0 0   # the wall: at its own speed, whatever acts"]
 
 
 #: what a pair style needs of a type pair: its types ("I J" or "* *"), film hf, contact gap
@@ -267,6 +282,9 @@ def write(chain, law="paper", numerics=None, inner=None, plugin="wetdavisplugin.
     number, or "calibrated" (:func:`calibrated_inner` of each pair's h_min / hf);
     ``plugin`` the library the paper's law loads unless ``-var plugin`` says otherwise)."""
     numerics = Numerics() if numerics is None else numerics
+    for name, x, kind in (("chain", chain, Chain), ("numerics", numerics, Numerics)):
+        if not isinstance(x, kind):
+            raise TypeError(f"{name} = {x!r} is not a {kind.__name__}")
     supported(chain, law, inner)
     lay = layout(chain, numerics)
     if law == "stock":

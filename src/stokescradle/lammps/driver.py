@@ -75,10 +75,10 @@ def simulate_chain(St, *, radii=None, masses=None, films=None, gaps=None, veloci
                    e_dry=1.0, Pg=None, c_e=None, glued=None, rebound="single", N=None, law="paper", inner=None,
                    steps_per_contact=50, overlap=0.02, v_rest=1e-6, max_steps=20_000_000, ranks=1) -> DEMResult:
     """:func:`stokescradle.simulate_chain` in LAMMPS: the chain's keywords (of which LAMMPS holds
-    the roughness gap ``h_min``, per pair or for all, and no wall, glued pair, Pg or c_e: refused
-    by name), ``law`` "paper" (the plugin) or "stock" (granular + lubricate, ``inner`` its inner gap
-    on the film: None for h_min, a number, or "calibrated"), the DEM numerics, ``ranks`` MPI
-    processes."""
+    the roughness gap ``h_min``, per pair or for all, and no glued pair, Pg or c_e: refused by name;
+    a wall with the paper's law only), ``law`` "paper" (the plugin) or "stock" (granular +
+    lubricate, ``inner`` its inner gap on the film: None for h_min, a number, or "calibrated"), the
+    DEM numerics (:class:`.deck.Numerics`), ``ranks`` MPI processes."""
     c = Chain(St=St, radii=radii, masses=masses, films=films, gaps=gaps, velocities=velocities, h_min=h_min,
               e_dry=e_dry, Pg=Pg, c_e=c_e, glued=glued, rebound=rebound, N=N)
     num = deck.Numerics(steps_per_contact=steps_per_contact, overlap=overlap, v_rest=v_rest, max_steps=max_steps)

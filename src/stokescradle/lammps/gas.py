@@ -24,6 +24,7 @@ from ..validate import check, choice, count, number
 from . import deck, run
 
 FILM = 0.1
+MAX_PARTICLE_STEPS = 2e9
 
 
 @dataclass(frozen=True)
@@ -49,6 +50,11 @@ class Gas:
         for k, lo, hi in (("n_side", 2, 20), ("n_out", 1, 100), ("steps_per_contact", 10, 1000), ("seed", 1, 2**31)):
             n = count(k, getattr(self, k))
             check(k, n, lo <= n <= hi, f"in [{lo}, {hi}]")
+        # a bound on the run (about 40-80 ns per particle-step here: at most some 3 minutes)
+        work = scales(self)["every"] * self.n_out * self.N
+        check("t_end", self.t_end, work <= MAX_PARTICLE_STEPS,
+              f"such that the run takes at most {MAX_PARTICLE_STEPS:.0e} particle-steps (this one: {work:.2g}; "
+              "shorten t_end, or raise overlap, or lower steps_per_contact or n_side)")
 
     @property
     def N(self) -> int:
@@ -75,13 +81,11 @@ def initial(gas: Gas):
 
 
 def scales(gas: Gas) -> dict:
-    """The pair's contact gap, stiffness, viscosity (m* = 0.5, a* = 0.5, V = 1, as in
-    :func:`.deck.layout`), the time step and the steps between outputs."""
+    """The pair's contact gap, stiffness and time step (:func:`.deck.contact`, m* = 0.5 at V = 1),
+    viscosity (a* = 0.5), and the steps between outputs."""
     h_min = gas.h_min * FILM
-    kn = 0.5 / (gas.overlap * h_min) ** 2
-    zeta = -math.log(gas.e_dry) / math.sqrt(math.pi ** 2 + math.log(gas.e_dry) ** 2)
-    dt = math.pi / (math.sqrt(kn / 0.5) * math.sqrt(1 - zeta ** 2)) / gas.steps_per_contact
-    return dict(h_min=h_min, kn=kn, mu=0.5 / (6 * math.pi * 0.25 * gas.St), dt=dt,
+    kn, dt = deck.contact(0.5, h_min, gas.e_dry, gas.overlap, 1.0, gas.steps_per_contact)
+    return dict(h_min=h_min, kn=float(kn), mu=0.5 / (6 * math.pi * 0.25 * gas.St), dt=dt,
                 every=max(1, round(gas.t_end / dt / gas.n_out)))
 
 
@@ -119,7 +123,7 @@ def cool(gas: Gas, law="paper", ranks=1):
     """Run the gas in LAMMPS on ``ranks`` processes: a table with one row per output (t, ke =
     KE / KE0, films, contacts, clusters), the number of steps and the wall time (s)."""
     steps = scales(gas)["every"] * gas.n_out
-    records, wall = run.run_deck(write(gas, law), ranks=ranks, plugin=law == "paper", steps=steps)
+    records, wall = run.run_deck(write(gas, law), ranks=ranks, plugin=law == "paper", steps=steps, atoms=gas.N)
     return pd.DataFrame(records).assign(law=law, ranks=ranks), steps, wall
 
 
@@ -131,19 +135,20 @@ def haff_time(t, ke) -> float:
 
 
 def table(cfg) -> pd.DataFrame:
-    """The gas under each law on 1 and 2 ranks (config ``lammps_gas``): the ``series`` rows, and per
-    run a ``run`` row with Haff's time, the steps, the cost per particle-step (measured) and
-    whether its series equals the 1-rank one of its law to the printed digits."""
+    """The gas under each law on each number of ranks (config ``lammps_gas``, 1 among them): the
+    ``series`` rows, and per run a ``run`` row with Haff's time, the steps, the cost per
+    particle-step (measured) and whether its series equals its law's 1-rank one to the printed
+    digits."""
     g = Gas(**cfg["gas"])
+    check("ranks", cfg["ranks"], 1 in cfg["ranks"], "a list holding 1 (the run the others are compared with)")
+    cols = ["ke", "films", "contacts", "clusters"]
     parts, runs = [], []
     for law in cfg["laws"]:
-        first = None
-        for ranks in cfg["ranks"]:
+        one = None
+        for ranks in sorted(cfg["ranks"]):
             d, steps, wall = cool(g, law, ranks)
-            cols = ["ke", "films", "contacts", "clusters"]
-            first = d[cols] if first is None else first
+            one = d[cols] if ranks == 1 else one
             parts.append(d.assign(panel="series"))
             runs.append(dict(panel="run", law=law, ranks=ranks, tau=haff_time(d["t"], d["ke"]), steps=steps,
-                             ns_per_particle_step=1e9 * wall / (steps * g.N),
-                             same_as_1_rank=bool(d[cols].equals(first))))
+                             ns_per_particle_step=1e9 * wall / (steps * g.N), same_as_1_rank=bool(d[cols].equals(one))))
     return pd.concat(parts + [pd.DataFrame(runs)], ignore_index=True)

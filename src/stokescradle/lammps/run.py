@@ -12,7 +12,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from ..validate import check, count
+from ..validate import check, count, flag
 from . import build
 
 #: start-up and set-up of a run, s (the step limit adds to it)
@@ -37,14 +37,16 @@ def lmp(ranks: int = 1):
     return ([str(mpiexec), "-np", str(ranks)] if ranks > 1 else []) + [str(binary)], env
 
 
-def run_deck(text: str, ranks: int = 1, plugin: bool = True, steps: int = 20_000_000):
+def run_deck(text: str, ranks: int = 1, plugin: bool = True, steps: int = 20_000_000, atoms: int = 1):
     """Run the deck ``text`` (:mod:`.deck`) on ``ranks`` MPI processes, loading the plugin if
-    ``plugin``; returns its RESULT lines (each a dict of floats) and the wall time in s.  A run is
-    stopped after ``TIMEOUT`` s plus 20 us per step of ``steps`` (a bound, never reached)."""
-    ranks = count("ranks", ranks)
+    ``plugin``; returns its RESULT lines (each a dict of floats) and the wall time in s.  A run of
+    at most ``steps`` steps of ``atoms`` atoms is stopped after ``TIMEOUT`` s plus 20 us per step
+    and 0.5 us per atom-step (ten times what they cost here: a bound, not a limit a run meets)."""
+    ranks, steps, atoms = count("ranks", ranks), count("steps", steps), count("atoms", atoms)
     check("ranks", ranks, ranks <= 64, "in [1, 64]")
+    plugin = flag("plugin", plugin)
     prefix, env = lmp(ranks)
-    limit = TIMEOUT + 2e-5 * steps
+    limit = TIMEOUT + 2e-5 * steps + 5e-7 * steps * atoms
     with tempfile.TemporaryDirectory(prefix="stokescradle-lammps-") as tmp:
         path = Path(tmp) / "in.wet"
         path.write_text(text)

@@ -27,7 +27,7 @@ import pandas as pd
 from .. import pairwise as pw
 from ..batch import simulate_many
 from ..params import Collision
-from . import deck, driver
+from . import build, deck, driver
 
 LAWS = ("paper", "stock", "stock-calibrated")
 
@@ -38,19 +38,18 @@ def _law(law) -> dict:
 
 
 def _run(job):
-    """One LAMMPS run of the three-sphere collision ``job`` = (law, kwargs of driver.simulate)."""
-    law, kw = job
+    """One LAMMPS run ``job`` = (law, N, kwargs): an isolated pair (N = 2, the kwargs of
+    driver.simulate_chain) or the paper's three spheres (N = 3, those of driver.simulate)."""
+    law, N, kw = job
+    if N == 2:
+        return driver.simulate_chain(**kw, N=2, **_law(law))
     return driver.simulate(**kw, **_law(law))
 
 
-def _pair_run(job):
-    law, kw = job
-    return driver.simulate_chain(**kw, N=2, **_law(law))
-
-
-def _many(fn, jobs, workers):
+def _many(jobs, workers):
+    build.plugin()          # once, before the threads: the first run after an edit compiles it
     with ThreadPoolExecutor(max_workers=workers) as pool:
-        return list(pool.map(fn, jobs))
+        return list(pool.map(_run, jobs))
 
 
 def _rows(runs, jobs, **cols):
@@ -61,13 +60,13 @@ def _rows(runs, jobs, **cols):
 
 def pair(St, h_min, e_dry, numerics, workers=2):
     """``pair`` rows: e of an isolated pair in each set-up, and (5.11)."""
-    jobs = [(law, dict(St=s, h_min=h_min, e_dry=e_dry, **numerics)) for law in LAWS for s in St]
-    runs = _many(_pair_run, jobs, workers)
-    St_col = [j[1]["St"] for j in jobs]
+    jobs = [(law, 2, dict(St=s, h_min=h_min, e_dry=e_dry, **numerics)) for law in LAWS for s in St]
+    runs = _many(jobs, workers)
+    St_col = [j[2]["St"] for j in jobs]
     d = _rows(runs, jobs, panel="pair", St=St_col)
     dense = np.geomspace(min(St), max(St), 120)
     exact = pd.DataFrame(dict(panel="pair", law="exact", St=dense, e12=pw.e12(dense, h_min, e_dry)))
-    return pd.concat([d.assign(e12_exact=pw.e12(np.asarray(St_col), h_min, e_dry), e23=np.nan), exact],
+    return pd.concat([d.assign(e12_exact=pw.e12(np.asarray(St_col), h_min, e_dry)), exact],
                      ignore_index=True)
 
 
@@ -81,8 +80,8 @@ def grid(scene, St, y_name, y, numerics, workers=2, panel="map", name=""):
     t0 = time.perf_counter()
     exact = simulate_many(**exact_kw)
     exact_cost = (time.perf_counter() - t0) / len(points)
-    jobs = [(law, dict(p, **numerics)) for law in LAWS for p in points]
-    runs = _many(_run, jobs, workers)
+    jobs = [(law, 3, dict(p, **numerics)) for law in LAWS for p in points]
+    runs = _many(jobs, workers)
     k = len(LAWS)
     d = _rows(runs, jobs, panel=panel, scene=name, St=np.tile(S, k), y=np.tile(Y, k),
               exact_outcome=np.tile(exact["outcome"], k), e12_exact=np.tile(exact["e12"], k),
