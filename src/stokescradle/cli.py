@@ -187,10 +187,9 @@ def _deck(a) -> int:
 
     chain = Chain(St=a.St, N=a.N, **{k: getattr(a, k) for k in _CHAIN if getattr(a, k) is not None})
     numerics = deck.Numerics(steps_per_contact=a.steps_per_contact, overlap=a.overlap)
-    text = deck.write(chain, a.law, numerics, a.inner)        # validates before anything is built
-    if a.law == "paper":
-        text = deck.write(chain, a.law, numerics, a.inner, plugin=str(build.plugin()))
-    write_text(text, a.out)
+    deck.supported(chain, a.law, a.inner)                   # refused before anything is built
+    built = dict(plugin=str(build.plugin())) if a.law == "paper" else {}
+    write_text(deck.write(chain, a.law, numerics, a.inner, **built), a.out)
     print(f"{a.out}: {chain.N} spheres, law {a.law}; run it with: lmp -in {a.out}")
     return 0
 
