@@ -13,15 +13,15 @@ from stokescradle.integrate import dense, dopri, quadrature, roots, tableau
 
 
 @njit
-def _rhs(args, y, out):                   # a nonlinear, non-autonomous-looking test system
+def _rhs(args, t, y, out):                # a nonlinear, non-autonomous test system
     a, b = args
-    out[0] = -a * y[1] - y[0] ** 3
+    out[0] = -a * y[1] - y[0] ** 3 + 0.3 * math.cos(2.0 * t)
     out[1] = b * y[0] - math.sin(y[1])
 
 
 def _scipy_rhs(t, y, a=1.3, b=0.7):
     out = np.empty(2)
-    _rhs((a, b), np.asarray(y, float), out)
+    _rhs((a, b), float(t), np.asarray(y, float), out)
     return out
 
 
@@ -29,27 +29,28 @@ step, initial_step = dopri.dopri_for(_rhs)
 ARGS = (1.3, 0.7)
 
 
-def _step(y, f, h):
-    """One step from y (f = f(y)): (y_new, f_new, stages) as new arrays."""
+def _step(y, f, h, t=0.0):
+    """One step from (t, y) (f = f(t, y)): (y_new, f_new, stages) as new arrays."""
     K, y_new, tmp = np.empty((7, 2)), np.empty(2), np.empty(2)
     K[0] = f
-    step(ARGS, np.asarray(y, float), h, K, y_new, tmp)
+    step(ARGS, t, np.asarray(y, float), h, K, y_new, tmp)
     return y_new, K[6].copy(), K
 
 
 def test_tableau_is_scipys():
     assert tableau.A == tuple(map(tuple, si.RK45.A)) and tableau.P == tuple(map(tuple, si.RK45.P))
-    assert tableau.B == tuple(si.RK45.B) and tableau.E == tuple(si.RK45.E)
+    assert tableau.B == tuple(si.RK45.B) and tableau.E == tuple(si.RK45.E) and tableau.C == tuple(si.RK45.C)
     assert tableau.ERROR_EXPONENT == -1 / 5
 
 
 @pytest.mark.parametrize("h", [1e-3, 0.05, 0.3])
-def test_one_step_and_its_stages_equal_scipys(h):
+@pytest.mark.parametrize("t0", [0.0, 2.5])
+def test_one_step_and_its_stages_equal_scipys(h, t0):
     y0 = np.array([0.8, -0.4])
-    f0 = _scipy_rhs(0.0, y0)
+    f0 = _scipy_rhs(t0, y0)
     K = np.empty((7, 2))
-    y_s, f_s = rk_step(_scipy_rhs, 0.0, y0, f0, h, si.RK45.A, si.RK45.B, si.RK45.C, K)
-    y, f, stages = _step(y0, f0, h)
+    y_s, f_s = rk_step(_scipy_rhs, t0, y0, f0, h, si.RK45.A, si.RK45.B, si.RK45.C, K)
+    y, f, stages = _step(y0, f0, h, t0)
     close = lambda a, b: np.allclose(a, b, rtol=0.0, atol=1e-15 * np.max(np.abs(b)))   # a few ulps: sums in another order
     assert close(y, y_s) and close(f, f_s) and close(stages, K)
     # the interpolant: scipy's Q = K^T P, evaluated at several points of the step
@@ -70,14 +71,14 @@ def test_steps_match_scipys_rk45_sequence():
     ref = si.RK45(_scipy_rhs, 0.0, np.array([0.8, -0.4]), 5.0, rtol=rtol, atol=atol)
     y = np.array([0.8, -0.4])
     f = _scipy_rhs(0.0, y)
-    h = initial_step(ARGS, y, f, 5.0, np.inf, rtol, atol, np.empty(2), np.empty(2))
+    h = initial_step(ARGS, 0.0, y, f, 5.0, np.inf, rtol, atol, np.empty(2), np.empty(2))
     assert h == pytest.approx(ref.h_abs, rel=1e-14)
     t, times = 0.0, []
     while t < 5.0:
         rejected = 0.0
         while True:
             h = min(h, 5.0 - t)
-            y_new, f_new, K = _step(y, f, h)
+            y_new, f_new, K = _step(y, f, h, t)
             err = dopri.error_norm(K, h, y, y_new, rtol, atol)
             if err < 1.0:
                 break
@@ -98,8 +99,8 @@ def test_order_five_on_fixed_steps():
     def solve(n):
         y = np.array([0.8, -0.4])
         f = _scipy_rhs(0.0, y)
-        for _ in range(n):
-            y, f, _ = _step(y, f, 1.0 / n)
+        for i in range(n):
+            y, f, _ = _step(y, f, 1.0 / n, i / n)
         return y
     ref = solve(4096)
     ns = np.array([32, 64, 128])           # coarser steps are still pre-asymptotic here

@@ -22,7 +22,7 @@ from .result import pair_names, partition, sphere_velocities
 from .state import ST_CERTIFIED
 from .validate import choice, count, flag
 
-INPUTS = ("St", "h_min", "Pg", "c_e", "e_dry", "hf23", "d23", "h23_0", "doublet")
+INPUTS = ("St", "h_min", "Pg", "c_e", "e_dry", "hf23", "d23", "h23_0", "doublet", "Ca")
 OUTPUTS = ("outcome", "e12", "e23", "e12_s", "n_contacts", "t_end", "zero", "reason")
 
 
@@ -36,7 +36,8 @@ def three_spheres(cols: dict, h23_0: np.ndarray) -> dict:
                 films=pair(one, cols["hf23"]), gaps=pair(one, h23_0),
                 velocities=np.column_stack([one, zero, zero]), h_min=pair(cols["h_min"], cols["h_min"]),
                 Pg=np.asarray(cols["Pg"], float), c_e=np.asarray(cols["c_e"], float),
-                e_dry=pair(cols["e_dry"], cols["e_dry"]), glued=pair(zero, cols["doublet"]))
+                e_dry=pair(cols["e_dry"], cols["e_dry"]), glued=pair(zero, cols["doublet"]),
+                Ca=pair(cols["Ca"], cols["Ca"]))
 
 
 def run_many(cols: dict, h23_0: np.ndarray, s: Settings) -> dict:
@@ -47,7 +48,7 @@ def run_many(cols: dict, h23_0: np.ndarray, s: Settings) -> dict:
 
 
 def simulate_many(St, h_min=None, e_dry=1.0, hf23=1.0, d23=0.0, h23_0=None, doublet=False, *,
-                  Pg=None, c_e=None, rebound="single", rtol=1e-10, atol=1e-12, t_max=math.inf,
+                  Pg=None, c_e=None, Ca=math.inf, rebound="single", rtol=1e-10, atol=1e-12, t_max=math.inf,
                   max_events=10_000, max_steps=200_000, v_rest=1e-4, pairs="exact", chunk=4096,
                   progress=False, model="exact", soft=None) -> pd.DataFrame:
     """:func:`stokescradle.simulate` for arrays: each keyword a scalar or 1-D array (broadcast).
@@ -61,7 +62,7 @@ def simulate_many(St, h_min=None, e_dry=1.0, hf23=1.0, d23=0.0, h23_0=None, doub
     """
     s = Settings(rtol=rtol, atol=atol, pairs=pairs, t_max=t_max, max_events=max_events,
                  max_steps=max_steps, v_rest=v_rest)
-    cols = columns(dict(zip(INPUTS, (St, h_min, Pg, c_e, e_dry, hf23, d23, h23_0, doublet))))
+    cols = columns(dict(zip(INPUTS, (St, h_min, Pg, c_e, e_dry, hf23, d23, h23_0, doublet, Ca))))
     gap = check_collisions(**{k: cols[k] for k in INPUTS}, rebound=rebound)
     n = gap.size
     chunk = count("chunk", chunk)
@@ -108,9 +109,6 @@ def columns(kw: dict) -> dict:
     return {k: np.broadcast_to(a, (n,)) if a.size == 1 else a for k, a in arrays.items()}
 
 
-_CHAIN_KEYS = ("radii", "masses", "films", "gaps", "velocities", "h_min", "e_dry", "glued")
-
-
 def _row(value, j, m):
     """Chain j's value of a keyword of :func:`simulate_chains`: a 2-D array gives one row per chain
     (m rows), anything else is shared."""
@@ -123,8 +121,8 @@ def _row(value, j, m):
 
 
 def simulate_chains(St, *, radii=None, masses=None, films=None, gaps=None, velocities=None, h_min=None,
-                    e_dry=1.0, Pg=None, c_e=None, glued=None, rebound="single", N=None, rtol=1e-10,
-                    atol=1e-12, t_max=math.inf, max_events=10_000, max_steps=200_000, v_rest=1e-4,
+                    e_dry=1.0, Pg=None, c_e=None, glued=None, Ca=math.inf, rebound="single", N=None,
+                    rtol=1e-10, atol=1e-12, t_max=math.inf, max_events=10_000, max_steps=200_000, v_rest=1e-4,
                     pairs="exact", progress=False, model="exact", soft=None) -> pd.DataFrame:
     """:func:`stokescradle.simulate_chain` for many chains of one N: ``St`` a scalar or a 1-D array
     (one chain each); every other keyword as in :func:`stokescradle.simulate_chain`, shared by all
@@ -140,7 +138,7 @@ def simulate_chains(St, *, radii=None, masses=None, films=None, gaps=None, veloc
         raise ValueError(f"St: an array of shape {St.shape} is out of range: St must be a scalar or 1-D")
     m = St.size
     kw = dict(radii=radii, masses=masses, films=films, gaps=gaps, velocities=velocities, h_min=h_min,
-              e_dry=e_dry, glued=glued)
+              e_dry=e_dry, glued=glued, Ca=Ca)
     per = lambda x, j: x[j] if x is not None and np.ndim(x) == 1 else x      # noqa: E731
     chains = []
     for j in range(m):

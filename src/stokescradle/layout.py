@@ -19,8 +19,10 @@ from . import state
 from .jit import jit
 
 #: per pair: combined film, initial gap and closing speed, (a_p / a_12)**2, rebound criteria
-#: (roughness gap, 1/Pg, c_e; 0 = off), dry restitution, glued at t = 0 (1.0) or not (0.0)
-PAIR_IN = ("hf", "h0", "v0", "alpha", "h_min", "inv_Pg", "c_e", "e_dry", "glued")
+#: (roughness gap, 1/Pg, c_e; 0 = off), dry restitution, glued at t = 0 (1.0) or not (0.0), and
+#: the capillary bridge's attraction while the films overlap, on the first pair's force scale
+#: ((a_p / a_12) / Ca_p, :mod:`stokescradle.system.geometry`; 0 = none, Ca = inf)
+PAIR_IN = ("hf", "h0", "v0", "alpha", "h_min", "inv_Pg", "c_e", "e_dry", "glued", "cap")
 #: per sphere: inverse mass in units of the first pair's reduced mass (0 for a wall)
 SPHERE_IN = ("w",)
 #: per chain, out: the run's status code (:data:`stokescradle.state.STATUS`), full separation,
@@ -38,7 +40,7 @@ PHASE = ("t", "kind", "model")
 #: the compiled machine's view of one chain's parameters: ``P`` its rows of ``pairs`` (index them
 #: by the names below, ``S.P[HF, p]``), ``w`` its inverse masses
 Scene = namedtuple("Scene", "St P w")
-HF, H0, V0, ALPHA, H_MIN, INV_PG, C_E, E_DRY, GLUED = (PAIR_IN.index(k) for k in PAIR_IN)
+HF, H0, V0, ALPHA, H_MIN, INV_PG, C_E, E_DRY, GLUED, CAP = (PAIR_IN.index(k) for k in PAIR_IN)
 (W,) = (SPHERE_IN.index(k) for k in SPHERE_IN)
 (STATUS, FULL_SEP, N_CONTACTS, ZERO, STEPS, NFEV, T_END, N_EVENTS, N_STATES, N_PHASES, DECISIVE,
  SCALE) = (SUMMARY.index(k) for k in SUMMARY)

@@ -66,7 +66,7 @@ from .state import (CONTACT, FINAL, GLUE, H, INS, RELEASE, SEALED, SEPARATE, ST_
                     ST_CHAIN, ST_MAX_EVENTS, ST_ZERO_UNDECIDED, TOUCH, V, Lim, State, copy_into, n_inside,
                     new_state)
 from .system.contact import contact_gap, impulse
-from .system.coupling import (LAM_L, LAM_R, NXT, PRV, contact_force, couple, force, invariants,
+from .system.coupling import (LAM_L, LAM_R, NXT, PRV, bridge, bridged, contact_force, couple, force, invariants,
                               new_coupling)
 
 #: tolerances and limits (validated by :class:`stokescradle.params.Settings`); ``exact_pairs``:
@@ -128,14 +128,15 @@ def at_contact(S, kin, r):
 def _pushed_shut(S, C, kin, p):
     """Whether pair p, glued after a perfectly inelastic impulse, would be pushed shut: its contact
     force lam_l F_prv + lam_r F_nxt with the neighbours' speeds after that impulse (:func:`impulse`
-    with e = 0 adds v_p w / (w_p + w_p+1) to an adjacent pair)."""
+    with e = 0 adds v_p w / (w_p + w_p+1) to an adjacent pair), plus its own bridge's pull."""
     j = kin.x[V, p] / (S.w[p] + S.w[p + 1])
-    N = 0.0
+    N = bridge(S, kin.f, p)
     l, r = C.ci[PRV, p], C.ci[NXT, p]
     if l >= 0:
-        N += C.cf[LAM_L, p] * force(S, l, kin.x[H, l], kin.x[V, l] + (j * S.w[p] if l == p - 1 else 0.0))
+        N += C.cf[LAM_L, p] * force(S, kin.f, l, kin.x[H, l], kin.x[V, l] + (j * S.w[p] if l == p - 1 else 0.0))
     if r >= 0:
-        N += C.cf[LAM_R, p] * force(S, r, kin.x[H, r], kin.x[V, r] + (j * S.w[p + 1] if r == p + 1 else 0.0))
+        N += C.cf[LAM_R, p] * force(S, kin.f, r, kin.x[H, r],
+                                    kin.x[V, r] + (j * S.w[p + 1] if r == p + 1 else 0.0))
     return N > 0.0
 
 
@@ -233,7 +234,7 @@ def _releases(S, C, kin, ev, n_ev):
     while changed:
         changed = False
         for g in range(kin.x.shape[1]):
-            if kin.f[GLUE, g] != 0 and contact_force(S, C, g, kin.x[H], kin.x[V]) < 0.0:
+            if kin.f[GLUE, g] != 0 and contact_force(S, C, kin.f, g, kin.x[H], kin.x[V]) < 0.0:
                 kin.f[GLUE, g] = 0
                 couple(S, kin.f, C)
                 n_ev = put_row(ev, n_ev, kin.t, float(g), float(RELEASE))
@@ -386,7 +387,7 @@ def attempt(S, pairs, N, rec, ev, tr, ph, B):
         if kind == FREE:
             end, n_tr = free_phase(S, kin, lim, spare, tr, n_tr)
             used = CLOSED
-        elif kind != COUPLED and exact:
+        elif kind != COUPLED and exact and not bridged(S, kin.f):
             end, n_tr = pair_phase(S, B.C, kin, lim, spare, tr, n_tr)
             used = QUADRATURE
         else:
@@ -454,7 +455,8 @@ def warm(part="all"):
     one = lambda a, b: [[a, b]]     # noqa: E731
     St, pairs, spheres = layout.pack([8.0], dict(hf=one(1, 1), h0=one(1, 1), v0=one(1, 0), alpha=one(1, 1),
                                                 h_min=one(0.05, 0.05), inv_Pg=one(0, 0), c_e=one(0, 0),
-                                                e_dry=one(1, 1), glued=one(0, 0)), {"w": [[0.5, 0.5, 0.5]]})
+                                                e_dry=one(1, 1), glued=one(0, 0), cap=one(0, 0)),
+                                    {"w": [[0.5, 0.5, 0.5]]})
     N = Numerics(1e-10, 1e-12, 1e-4, np.inf, 1e4, 2e5, np.inf, np.nan, True, 100.0)
     ev, tr, ph = np.empty((4, 3)), np.empty((4, 5)), np.empty((4, 3))
     S, B = layout.scene(St[0], pairs[0], spheres[0]), new_buffers(2)

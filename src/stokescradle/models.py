@@ -30,6 +30,9 @@ def soft_contact(soft) -> SoftContact:
 def run_model(c: Chain, s: Settings, model: str, soft=None, params=None) -> Result:
     """One chain by the approximate ``model`` ("sequential" or "soft")."""
     choice("model", model, MODELS[1:])
+    if any(x != float("inf") for x in c.Ca):
+        raise ValueError(f"Ca = {c.Ca!r} is out of range: model={model!r} has no capillary force (Ca must be inf; "
+                         "the exact model takes a finite Ca)")
     r = run_sequential(c, s) if model == "sequential" else simulate_soft(c, soft_contact(soft), s.max_events)
     n = c.N - 1
     return Result(outcome=r.outcome, partition=partition(r.separated), e=r.e, e_s=r.e_s, velocities=r.velocities,
@@ -44,7 +47,7 @@ def many(cols: dict, h23_0: np.ndarray, s: Settings, model: str, soft=None) -> d
     rows = []
     for i in range(h23_0.size):
         kw = {k: (None if isinstance(v[i], float) and np.isnan(v[i]) else v[i]) for k, v in cols.items()
-              if k in ("St", "h_min", "Pg", "c_e", "e_dry", "hf23", "d23")}
+              if k in ("St", "h_min", "Pg", "c_e", "e_dry", "hf23", "d23", "Ca")}
         c = Collision(**kw, h23_0=float(h23_0[i]), doublet=bool(cols["doublet"][i]))
         r = run_model(c.chain(), s, model, soft)
         rows.append((r.outcome, r.e12, r.e23, r.e12_s, r.n_contacts, r.t_end, r.zero, r.reason))

@@ -62,20 +62,20 @@ def _options(t_out, record, model, soft, s):
 
 
 def simulate_chain(St, *, radii=None, masses=None, films=None, gaps=None, velocities=None, h_min=None,
-                   e_dry=1.0, Pg=None, c_e=None, glued=None, rebound="single", N=None, rtol=1e-10,
-                   atol=1e-12, t_max=math.inf, max_events=10_000, max_steps=200_000, v_rest=1e-4, t_out=None,
+                   e_dry=1.0, Pg=None, c_e=None, glued=None, Ca=math.inf, rebound="single", N=None,
+                   rtol=1e-10, atol=1e-12, t_max=math.inf, max_events=10_000, max_steps=200_000, v_rest=1e-4, t_out=None,
                    record=True, method="DOP54", pairs="exact", model="exact", soft=None) -> Result:
     """Simulate a chain of N >= 2 wetted spheres in a line (the last may be a wall) to a
     certified end.
 
     The chain's parameters are those of :class:`stokescradle.params.Chain` (radii, masses,
-    velocities per sphere; films, gaps, h_min, e_dry, glued per pair; St of the first pair), the
+    velocities per sphere; films, gaps, h_min, e_dry, glued, Ca per pair; St of the first pair), the
     numerics those of :class:`stokescradle.params.Settings`; both are validated here.  ``t_out``
     continues the recorded trajectory to that time after the end is certain (for plotting);
     ``record`` keeps the trajectory at all.  ``model``: "exact" (this package's solver of the
     paper's model), or an approximation to compare with it (:mod:`stokescradle.models`)."""
     c = Chain(St=St, radii=radii, masses=masses, films=films, gaps=gaps, velocities=velocities, h_min=h_min,
-              e_dry=e_dry, Pg=Pg, c_e=c_e, glued=glued, rebound=rebound, N=N)
+              e_dry=e_dry, Pg=Pg, c_e=c_e, glued=glued, rebound=rebound, N=N, Ca=Ca)
     s = Settings(rtol=rtol, atol=atol, method=method, pairs=pairs, t_max=t_max, max_events=max_events,
                  max_steps=max_steps, v_rest=v_rest)
     t_out, record, model = _options(t_out, record, model, soft, s)
@@ -86,7 +86,7 @@ def simulate_chain(St, *, radii=None, masses=None, films=None, gaps=None, veloci
 
 
 def simulate(St, h_min=None, e_dry=1.0, hf23=1.0, d23=0.0, h23_0=None, doublet=False, *, Pg=None,
-             c_e=None, rebound="single", rtol=1e-10, atol=1e-12, t_max=math.inf, max_events=10_000,
+             c_e=None, Ca=math.inf, rebound="single", rtol=1e-10, atol=1e-12, t_max=math.inf, max_events=10_000,
              max_steps=200_000, v_rest=1e-4, t_out=None, record=True, method="DOP54",
              pairs="exact", model="exact", soft=None) -> Result:
     """Simulate one three-sphere collision of the paper (dimensionless, §4) to a certified outcome:
@@ -96,7 +96,7 @@ def simulate(St, h_min=None, e_dry=1.0, hf23=1.0, d23=0.0, h23_0=None, doublet=F
     The collision's parameters are those of :class:`stokescradle.params.Collision`, the numerics
     those of :class:`stokescradle.params.Settings`, the options those of :func:`simulate_chain`."""
     c = Collision(St=St, e_dry=e_dry, h_min=h_min, Pg=Pg, c_e=c_e, hf23=hf23, d23=d23, h23_0=h23_0,
-                  doublet=doublet, rebound=rebound)
+                  doublet=doublet, rebound=rebound, Ca=Ca)
     s = Settings(rtol=rtol, atol=atol, method=method, pairs=pairs, t_max=t_max,
                  max_events=max_events, max_steps=max_steps, v_rest=v_rest)
     t_out, record, model = _options(t_out, record, model, soft, s)

@@ -80,7 +80,7 @@ def resolve_Pg(kw: dict, St) -> dict:
 CRITERIA = ("h_min", "Pg", "c_e")
 
 
-def check_collisions(St, e_dry, h_min, Pg, c_e, hf23, d23, h23_0, doublet, rebound="single",
+def check_collisions(St, e_dry, h_min, Pg, c_e, hf23, d23, h23_0, doublet, Ca, rebound="single",
                      points=True) -> np.ndarray:
     """Validate collisions given as 1-D arrays (floats, nan where a criterion or h23_0 is not
     given; ``doublet`` booleans), every rule of :class:`Collision` at once.  Returns h23_0 with
@@ -110,6 +110,7 @@ def check_collisions(St, e_dry, h_min, Pg, c_e, hf23, d23, h23_0, doublet, rebou
         fail("h_min", given[0] & ~((h_min > 0) & (h_min < 1)), h_min, "in (0, 1)")
         for name, values, g in (("Pg", Pg, given[1]), ("c_e", c_e, given[2])):
             fail(name, g & ~((values > 0) & np.isfinite(values)), values, "> 0 and finite")
+        fail("Ca", ~(Ca > 0), Ca, "> 0 (inf: no capillary force)")
         fail("hf23", ~(hf23 > 0) | ~np.isfinite(hf23), hf23, "> 0 and finite")
         fail("d23", ~(d23 >= 0) | ~np.isfinite(d23), d23, ">= 0 and finite")
         own = ~np.isnan(h23_0)
@@ -134,7 +135,11 @@ class Collision:
     t = 0) or ``c_e`` > 0 (elastohydrodynamic, Eq. 6.3), or several with ``rebound="largest"``
     (the largest critical gap applies, §6.3); ``hf23`` > 0 the combined 2-3 film; ``d23`` >= 0 the
     air gap and ``h23_0`` > 0 the initial 2-3 gap (default d23 + hf23, Eq. 2.5d), which must
-    exceed h_min unless ``doublet`` (the glued 2-3 pair of §6.4).
+    exceed h_min unless ``doublet`` (the glued 2-3 pair of §6.4).  ``Ca`` > 0: the modified
+    capillary number 3 mu a* v1_0 / (sigma h12_0) of §2, §6.1 (inf, the default: no capillary
+    force, the paper's model); a finite Ca adds each pair's bridge, a constant attraction of
+    strength 1/Ca on the force scale of §4 while its films overlap
+    (:mod:`stokescradle.system.geometry`).
     """
 
     St: float
@@ -147,16 +152,17 @@ class Collision:
     h23_0: float | None = None
     doublet: bool = False
     rebound: str = "single"
+    Ca: float = math.inf
 
     def __post_init__(self):
-        values = {k: number(k, getattr(self, k)) for k in ("St", "e_dry", "hf23", "d23")}
+        values = {k: number(k, getattr(self, k)) for k in ("St", "e_dry", "hf23", "d23", "Ca")}
         for k in CRITERIA + ("h23_0",):
             v = getattr(self, k)
             if v is not None:
                 values[k] = number(k, v)
                 check(k, v, not math.isnan(values[k]), "a number (None: not given)")
         doublet = flag("doublet", self.doublet)
-        arr = {k: np.array([values.get(k, np.nan)]) for k in ("St", "e_dry", "hf23", "d23", "h23_0") + CRITERIA}
+        arr = {k: np.array([values.get(k, np.nan)]) for k in ("St", "e_dry", "hf23", "d23", "h23_0", "Ca") + CRITERIA}
         h23_0 = check_collisions(**arr, doublet=np.array([doublet]), rebound=self.rebound, points=False)
         values["h23_0"] = float(h23_0[0])
         for k, v in values.items():
@@ -168,7 +174,7 @@ class Collision:
         (1, h23_0), sphere 1 at speed 1, the 2-3 pair glued if ``doublet``."""
         return Chain(St=self.St, films=(1.0, self.hf23), gaps=(1.0, self.h23_0), h_min=self.h_min,
                      e_dry=self.e_dry, Pg=self.Pg, c_e=self.c_e, glued=(False, self.doublet),
-                     rebound=self.rebound)
+                     rebound=self.rebound, Ca=self.Ca)
 
 
 def _sequence(name, value, size, default):
@@ -185,7 +191,7 @@ def _sequence(name, value, size, default):
 
 
 _PER_SPHERE = ("radii", "masses", "velocities")
-_PER_PAIR = ("films", "gaps", "h_min", "e_dry", "glued")
+_PER_PAIR = ("films", "gaps", "h_min", "e_dry", "glued", "Ca")
 
 
 def _size(values: dict, N) -> int:
@@ -224,7 +230,10 @@ class Chain:
     spheres must start at one speed).  ``Pg`` (6.7) and ``c_e`` (6.3) are the first pair's groups;
     pair p's follow from its reduced radius (:mod:`stokescradle.system.geometry`).  One criterion,
     or several with ``rebound="largest"`` (§6.3).  A pair that is not glued must start with its gap
-    above its roughness gap.
+    above its roughness gap.  ``Ca`` > 0 per pair (or one for all: one liquid): the modified
+    capillary number on the first pair's scales, 3 mu a_12 V / (sigma_p h12_0) (inf, the default:
+    no bridge); pair p's bridge pulls with (a_p / a_12) / Ca_p while its films overlap
+    (:mod:`stokescradle.system.geometry`).
     """
 
     St: float
@@ -240,6 +249,7 @@ class Chain:
     glued: tuple | None = None
     rebound: str = "single"
     N: int | None = None
+    Ca: object = math.inf
 
     def __post_init__(self):
         raw = {k: getattr(self, k) for k in _PER_SPHERE + _PER_PAIR}
@@ -266,13 +276,16 @@ class Chain:
             else (False,) * n
         if len(glued) != n:
             raise ValueError(f"glued: {len(glued)} values is out of range: glued must have {n} (one per pair)")
+        Ca = _sequence("Ca", self.Ca, n, ())
+        for k, x in enumerate(Ca):
+            check(f"Ca[{k}]" if np.ndim(self.Ca) else "Ca", x, x > 0, "> 0 (inf: no capillary force)")
         h_min = None if self.h_min is None else _sequence("h_min", self.h_min, n, ())
         Pg = None if self.Pg is None else positive("Pg", self.Pg)
         c_e = None if self.c_e is None else positive("c_e", self.c_e)
         _check_criteria(h_min, Pg, c_e, self.rebound, np.ndim(self.h_min) > 0)
         _check_gaps(gaps, h_min, glued, velocities)
         values = dict(St=St, radii=radii, masses=masses, films=films, gaps=gaps, velocities=velocities,
-                      e_dry=e_dry, glued=glued, h_min=h_min, Pg=Pg, c_e=c_e, N=N)
+                      e_dry=e_dry, glued=glued, h_min=h_min, Pg=Pg, c_e=c_e, N=N, Ca=Ca)
         for k, v in values.items():
             object.__setattr__(self, k, v)
 

@@ -42,7 +42,7 @@ def chain_arrays(chains) -> dict:
                 velocities=[c.velocities for c in chains],
                 h_min=[c.h_min if c.h_min is not None else (math.nan,) * (c.N - 1) for c in chains],
                 Pg=[nan(c.Pg) for c in chains], c_e=[nan(c.c_e) for c in chains],
-                e_dry=[c.e_dry for c in chains], glued=[c.glued for c in chains])
+                e_dry=[c.e_dry for c in chains], glued=[c.glued for c in chains], Ca=[c.Ca for c in chains])
     return {k: np.asarray(v, float) for k, v in cols.items()}
 
 

@@ -51,7 +51,7 @@ def _first_crossing(R, armed, signs, sol, t0, t1, atol, rtol):
     h = t1 - t0
     ss = np.arange(1, N_SAMPLES + 1) / N_SAMPLES
     ys = sol(t0 + ss * h)
-    value = lambda k, s: coupled.event_value(R, k, np.ascontiguousarray(sol(t0 + s * h)))   # noqa: E731
+    value = lambda k, s: coupled.event_value(R, k, t0 + s * h, np.ascontiguousarray(sol(t0 + s * h)))  # noqa: E731
     hit, s_hit = -1, math.inf
     for k in np.nonzero(armed)[0]:
         left, s_left = signs[k], 0.0
@@ -59,7 +59,7 @@ def _first_crossing(R, armed, signs, sol, t0, t1, atol, rtol):
             if s_left >= s_hit:
                 break
             y = np.ascontiguousarray(ys[:, j])
-            right = sign_of(coupled.event_value(R, int(k), y), noise(y, armed[k], atol, rtol))
+            right = sign_of(coupled.event_value(R, int(k), t0 + s * h, y), noise(y, armed[k], atol, rtol))
             if crossed(left, right, armed[k] % 10 - 2):
                 s_root = _locate(lambda x: value(int(k), x), s_left, s, left)
                 if s_root < s_hit:
@@ -76,7 +76,7 @@ def _record(R, sol, t0, t1, t_hit, now, tr, n_tr):
         if not math.isnan(t_hit) and t >= t_hit:
             break
         now.x[H, :] = sol(t)
-        coupled.velocities(R.S, R.C, R.f, R.x0[H], R.x0[V], now.x[H], R.vec[coupled.U], now.x[V])
+        coupled.speeds(R, float(t), now.x[H], now.x[V])
         n_tr = put_state(tr, n_tr, float(t), now.x[H], now.x[V])
     return n_tr
 
@@ -89,21 +89,21 @@ def phase_for(method):
 
 def _rhs(R, out, t, y):
     """The reduced system's right-hand side for scipy (a copy: scipy keeps the arrays it gets)."""
-    coupled.rhs(R, np.ascontiguousarray(y), out)
+    coupled.rhs(R, float(t), np.ascontiguousarray(y), out)
     return out.copy()
 
 
 def _phase(method, S, C, K, N, kin, lim, out, tr, n_tr, steps, nfev, W):
     R = coupled.reduced(S, C, K, kin, W)
     coupled.arm(R, W.armed)
-    is_coupled = machine.phase_kind(kin) == machine.COUPLED
+    is_coupled = machine.phase_kind(kin) == machine.COUPLED or R.cap   # as integrated_phase's
     if is_coupled and lim.certify:
         coupled.clusters(R, W)
     now = copy_into(kin, out)
     fun = functools.partial(_rhs, R, W.vec[coupled.F1])
     y0 = kin.x[H].copy()
     f0 = fun(kin.t, y0)
-    fire = coupled.start_signs(R, y0, f0, W.armed, W.signs, W.ev)
+    fire = coupled.start_signs(R, kin.t, y0, f0, W.armed, W.signs, W.ev)
     if fire >= 0:
         return coupled.event_end(R, kin, fire, kin.t, y0, out), n_tr, steps, nfev
     solver = getattr(si, method)(fun, kin.t, y0, lim.t_stop, rtol=N.rtol, atol=N.atol, max_step=N.max_step,
@@ -129,15 +129,15 @@ def _phase(method, S, C, K, N, kin, lim, out, tr, n_tr, steps, nfev, W):
         if k >= 0:
             return coupled.event_end(R, kin, k, float(t_hit), np.ascontiguousarray(sol(t_hit)), out), n_tr, steps, nfev
         y = np.ascontiguousarray(solver.y, dtype=float)
-        coupled.update_signs(R, y, W.armed, W.signs, N.atol, N.rtol)
+        coupled.update_signs(R, float(t1), y, W.armed, W.signs, N.atol, N.rtol)
         now.x[H, :] = y
-        coupled.velocities(S, C, kin.f, kin.x[H], kin.x[V], now.x[H], W.vec[coupled.U], now.x[V])
+        coupled.speeds(R, float(t1), now.x[H], now.x[V])
         now = State(float(t1), now.x, now.f)
         if lim.record:
             n_tr = put_state(tr, n_tr, float(t1), now.x[H], now.x[V])
         edge = coupled.at_rest(R, y, now.x[V], lim.res, W) if lim.certify and is_coupled else -1.0
         if edge >= 0.0:
-            return End(now, FINAL, -1, max(edge, coupled.final_speeds(kin, now, lim.res, W.vec))), n_tr, steps, nfev
+            return End(now, FINAL, -1, max(edge, coupled.final_speeds(R, kin, now, lim.res, W))), n_tr, steps, nfev
         if lim.certify and not is_coupled and sealed(S, C, now):
             return End(now, SEALED, -1, 0.0), n_tr, steps, nfev
         if solver.status == "finished":

@@ -1,7 +1,8 @@
-"""One Dormand-Prince 5(4) step for an autonomous system of any size, as scipy's RK45 takes it.
+"""One Dormand-Prince 5(4) step for a system of any size, as scipy's RK45 takes it.
 
-``dopri_for(fun)`` compiles, for one right-hand side ``fun(args, y, out)`` (writes dy/dt at y into
-``out``), ``step(args, y, h, K, y_new, tmp)``: the fifth-order solution into ``y_new`` and the
+``dopri_for(fun)`` compiles, for one right-hand side ``fun(args, t, y, out)`` (writes dy/dt at
+(t, y) into ``out``; an autonomous system ignores t), ``step(args, t, y, h, K, y_new, tmp)``: the
+fifth-order solution at t + h into ``y_new`` and the
 seven stages into the rows of ``K`` (row 0 must hold f(y) on entry; row 6 is then f(y_new), first
 same as last), which the error estimate (:func:`error_norm`) and the interpolant (:mod:`.dense`)
 need; and ``initial_step``, scipy's ``select_initial_step``.  With :func:`grow` and
@@ -11,7 +12,7 @@ the same problem to round-off.
 import math
 
 from ..jit import hot, inline, jit
-from .tableau import A, B, E, ERROR_EXPONENT, MAX_FACTOR, MIN_FACTOR, SAFETY
+from .tableau import A, B, C, E, ERROR_EXPONENT, MAX_FACTOR, MIN_FACTOR, SAFETY
 
 #: the rows of A zero-padded to six, and B, as one tuple of rows: stage r combines rows 0..r-1
 _ROWS = tuple(tuple(A[r]) + (0.0,) * (6 - len(A[r])) for r in range(1, 6)) + (tuple(B),)
@@ -75,15 +76,15 @@ def dopri_for(fun):
     """(step, initial_step) compiled for the right-hand side ``fun``."""
 
     @hot
-    def step(args, y, h, K, y_new, tmp):
+    def step(args, t, y, h, K, y_new, tmp):
         for r in range(5):
             _combine(y, h, _ROWS[r], K, r + 1, tmp)
-            fun(args, tmp, K[r + 1])
+            fun(args, t + C[r + 1] * h, tmp, K[r + 1])
         _combine(y, h, _ROWS[5], K, 6, y_new)
-        fun(args, y_new, K[6])
+        fun(args, t + h, y_new, K[6])
 
     @jit
-    def initial_step(args, y0, f0, interval, max_step, rtol, atol, tmp, f1):
+    def initial_step(args, t, y0, f0, interval, max_step, rtol, atol, tmp, f1):
         """scipy's select_initial_step; ``tmp``, ``f1``: scratch of the state's size."""
         if interval == 0.0:
             return 0.0
@@ -92,7 +93,7 @@ def dopri_for(fun):
         h0 = min(h0, interval)
         for i in range(y0.size):
             tmp[i] = y0[i] + h0 * f0[i]
-        fun(args, tmp, f1)
+        fun(args, t + h0, tmp, f1)
         for i in range(y0.size):
             f1[i] -= f0[i]
         d2 = _rms(f1, y0, rtol, atol) / h0

@@ -1,7 +1,7 @@
 """Events located on a step's interpolant, as scipy's solve_ivp locates them, made exact at edges.
 
-An event is a compiled callable of the state, ``fun(evargs, k, y)``: event ``k`` at the state y (a
-1-D array); along a step it is evaluated on the interpolant y(t0 + s h) (:mod:`.dense`).
+An event is a compiled callable of the time and state, ``fun(evargs, k, t, y)``: event ``k`` at
+(t, y) (y a 1-D array); along a step it is evaluated on the interpolant y(t0 + s h) (:mod:`.dense`).
 ``armed[k]`` is its crossing direction plus 2 (1: positive to negative, 3: negative to positive,
 2: either, 0: off) plus 10 (i + 1) if the event is component i of the state less a constant: such
 an event cannot change sign within a step when its value at the start exceeds |h| (|Q_i1| + ... +
@@ -111,14 +111,14 @@ def events_for(fun):
 
     @inline
     def on_step(args, s):
-        evargs, k, y0, h, Q, y = args
+        evargs, k, t0, y0, h, Q, y = args
         evaluate(y0, h, Q, s, y)
-        return fun(evargs, k, y)
+        return fun(evargs, k, t0 + s * h, y)
 
     locate = _locate_for(on_step)
 
     @hot
-    def start_signs(evargs, y, fy, armed, signs, W):
+    def start_signs(evargs, t, y, fy, armed, signs, W):
         big, scale = 0.0, 0.0
         for i in range(y.size):
             big, scale = max(big, abs(fy[i])), max(scale, abs(y[i]))
@@ -130,10 +130,10 @@ def events_for(fun):
         for k in range(signs.size):
             if armed[k] == 0:
                 continue
-            v = fun(evargs, k, y)
+            v = fun(evargs, k, t, y)
             signs[k] = _sign(v)
             if abs(v) <= 1e-13 * scale:
-                signs[k] = _sign(fun(evargs, k, W[AHEAD]) - fun(evargs, k, W[BEHIND]))
+                signs[k] = _sign(fun(evargs, k, t + d, W[AHEAD]) - fun(evargs, k, t - d, W[BEHIND]))
                 d_k = _direction(armed[k])
                 if signs[k] == 0.0:         # at rest on it: on the side from which it fires
                     signs[k] = -float(d_k)
@@ -142,13 +142,13 @@ def events_for(fun):
         return fire
 
     @hot
-    def first_crossing(evargs, y0, h, Q, armed, signs, W, atol, rtol):
+    def first_crossing(evargs, t0, y0, h, Q, armed, signs, W, atol, rtol):
         hit, s_hit = -1, np.inf
         left, s_left = W[LEFT], W[S_LEFT]
         quiet = True
         for k in range(signs.size):
             left[k], s_left[k] = signs[k], 0.0
-            if armed[k] == 0 or abs(fun(evargs, k, y0)) > _excursion(h, Q, armed[k]):
+            if armed[k] == 0 or abs(fun(evargs, k, t0, y0)) > _excursion(h, Q, armed[k]):
                 s_left[k] = -1.0                   # off, or cannot change sign in this step
             else:
                 quiet = False
@@ -163,9 +163,9 @@ def events_for(fun):
             for k in range(signs.size):
                 if s_left[k] < 0.0:
                     continue
-                right = sign_of(fun(evargs, k, y), noise(y, armed[k], atol, rtol))
+                right = sign_of(fun(evargs, k, t0 + s * h, y), noise(y, armed[k], atol, rtol))
                 if crossed(left[k], right, _direction(armed[k])):
-                    s_root = locate((evargs, k, y0, h, Q, W[AHEAD]), s_left[k], s, left[k])
+                    s_root = locate((evargs, k, t0, y0, h, Q, W[AHEAD]), s_left[k], s, left[k])
                     if s_root < s_hit:
                         hit, s_hit = k, s_root
                     s_left[k] = -1.0               # this event has crossed: look no further
@@ -174,11 +174,11 @@ def events_for(fun):
         return hit, s_hit
 
     @hot
-    def update_signs(evargs, y, armed, signs, atol, rtol):
-        """Signs at the end y of an accepted step with no crossing (a zero keeps the old sign)."""
+    def update_signs(evargs, t, y, armed, signs, atol, rtol):
+        """Signs at the end (t, y) of an accepted step with no crossing (a zero keeps the old sign)."""
         for k in range(signs.size):
             if armed[k] != 0:
-                r = sign_of(fun(evargs, k, y), noise(y, armed[k], atol, rtol))
+                r = sign_of(fun(evargs, k, t, y), noise(y, armed[k], atol, rtol))
                 if r != 0.0:
                     signs[k] = r
 

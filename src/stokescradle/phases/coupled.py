@@ -33,23 +33,27 @@ import numpy as np
 from ..integrate import dense, dopri
 from ..integrate.events import N_SAMPLES, events_for, scratch
 from ..jit import borrow, hot, inline, jit
-from ..layout import ALPHA, HF, H_MIN, C_E, INV_PG, Scene
+from ..layout import ALPHA, CAP, HF, H_MIN, C_E, INV_PG, Scene
 from ..state import (CONTACT, FINAL, GLUE, H, INS, LIMIT, RELEASE, SEALED, SEPARATE, ST_MAX_STEPS,
                      ST_STEP_SIZE, ST_T_MAX, TOUCH, V, End, State, copy_into, n_inside)
 from ..system.contact import contact_gap, entry_gap, h_crit
-from ..system.coupling import CD, CL, CR, GA, GB, NXT, PRV, Coupling, contact_force, film_u, velocities
+from ..system.coupling import (CD, CL, CR, GA, GB, NXT, PRV, Coupling, contact_force, drift, film_u,
+                               velocities)
 from .pair import sealed
 from .record import put_state
 
 #: the reduced system of one phase: scene, coupling, invariants, the state's flags, the gaps and
 #: speeds at its start (``x0``, the base of the speeds, :func:`stokescradle.system.coupling.velocities`); ``vdep``: a
 #: criterion depends on the speed (glass transition, elastohydrodynamic), else the contact gaps are
-#: h_min, where u is the row U_HMIN of ``vec``, whose rows U, VEL are scratch for the speeds
-Reduced = namedtuple("Reduced", "S C K f x0 vdep vec")
+#: h_min, where u is the row U_HMIN of ``vec``, whose rows U, VEL are scratch for the speeds;
+#: ``t0`` the phase's start and ``cap`` whether a capillary bridge pulls an active pair, the
+#: speeds then drifting at the rates of row DRIFT (:func:`stokescradle.system.coupling.drift`)
+Reduced = namedtuple("Reduced", "S C K f x0 vdep vec t0 cap")
 #: the integrator's arrays, allocated once per run (n pairs): stages, interpolant, the rows of
 #: ``vec`` (below), event scratch, signs and codes, clusters
 Work = namedtuple("Work", "K Q vec ev signs armed clus")
-Y, Y_NEW, TMP, F1, U, VEL, U_HMIN, USTAR, DINV, DIAG, SUB, C_OUT, ENERGY = range(13)
+(Y, Y_NEW, TMP, F1, U, VEL, U_HMIN, USTAR, DINV, DIAG, SUB, C_OUT, ENERGY, DRIFT, PULL,
+ PULLED) = range(16)
 TINY = 1e-300
 #: :func:`_advance` ended at an event (the other kinds are those of :class:`stokescradle.state.End`)
 EVENT = -1
@@ -59,21 +63,32 @@ MAX_REJECTED = 60
 
 @jit
 def new_work(n):
-    return Work(np.empty((7, n)), np.empty((n, 4)), np.zeros((13, n)), scratch(3 * n, n), np.empty(3 * n),
+    return Work(np.empty((7, n)), np.empty((n, 4)), np.zeros((16, n)), scratch(3 * n, n), np.empty(3 * n),
                 np.zeros(3 * n, np.int64), np.empty(n, np.int64))
 
 
 @inline
-def rhs(R, y, out):
+def speeds(R, t, h, v):
+    """The speeds at gaps h and time t into ``v``: the invariants' relation, plus the bridges'
+    drift since the phase's start (:mod:`stokescradle.system.coupling`)."""
+    velocities(R.S, R.C, R.f, R.x0[H], R.x0[V], h, R.vec[U], v)
+    if R.cap:
+        dt = t - R.t0
+        for p in range(v.size):
+            v[p] += dt * R.vec[DRIFT, p]
+
+
+@inline
+def rhs(R, t, y, out):
     v = R.vec[VEL]
-    velocities(R.S, R.C, R.f, R.x0[H], R.x0[V], y, R.vec[U], v)
+    speeds(R, t, y, v)
     for p in range(v.size):
         out[p] = -v[p]
 
 
 @inline
-def event_value(R, k, y):
-    """Event k = 3p + j at gaps y (module docstring; positive before it)."""
+def event_value(R, k, t, y):
+    """Event k = 3p + j at (t, gaps y) (module docstring; positive before it)."""
     p, j = k // 3, k % 3
     if j == 0:
         return y[p] - R.S.P[HF, p]
@@ -82,10 +97,10 @@ def event_value(R, k, y):
     if j == 1 and R.f[INS, p] == 0:
         return y[p] - R.S.P[H_MIN, p]
     v = R.vec[VEL]
-    velocities(R.S, R.C, R.f, R.x0[H], R.x0[V], y, R.vec[U], v)
+    speeds(R, t, y, v)
     if j == 1:
         return y[p] - contact_gap(R.S, p, True, v[p])
-    return contact_force(R.S, R.C, p, y, v)
+    return contact_force(R.S, R.C, R.f, p, y, v)
 
 
 step, initial_step = dopri.dopri_for(rhs)
@@ -120,7 +135,8 @@ def reduced(S, C, K, kin, W):
     for p in range(kin.x.shape[1]):
         vdep = vdep or S.P[INV_PG, p] > 0.0 or S.P[C_E, p] > 0.0
         W.vec[U_HMIN, p] = film_u(S, p, max(S.P[H_MIN, p], TINY))
-    return Reduced(S, C, K, kin.f, kin.x, vdep, W.vec)
+    cap = drift(S, C, kin.f, W.vec[PULL], W.vec[DRIFT])
+    return Reduced(S, C, K, kin.f, kin.x, vdep, W.vec, kin.t, cap)
 
 
 @jit
@@ -129,7 +145,7 @@ def lend(R):
     compiled loop of a call whose arguments own its arrays, never to be returned from it."""
     S, C = R.S, R.C
     return Reduced(Scene(S.St, borrow(S.P), borrow(S.w)), Coupling(borrow(C.cf), borrow(C.ci)), borrow(R.K),
-                   borrow(R.f), borrow(R.x0), R.vdep, borrow(R.vec))
+                   borrow(R.f), borrow(R.x0), R.vdep, borrow(R.vec), R.t0, R.cap)
 
 
 @jit
@@ -148,7 +164,7 @@ def event_end(R, kin, k, t, y, out):
     n = kin.x.shape[1]
     for q in range(n):
         end.x[H, q] = y[q]
-    velocities(R.S, R.C, R.f, R.x0[H], R.x0[V], end.x[H], R.vec[U], end.x[V])
+    speeds(R, t, end.x[H], end.x[V])
     inside = kin.f[INS, p] != 0
     if j == 0:
         end.x[H, p], kind = R.S.P[HF, p], (SEPARATE if inside else TOUCH)
@@ -171,7 +187,8 @@ def clusters(R, W):
     """The clusters of the phase (module docstring): ``W.clus[p]`` the first pair of p's cluster
     (-1 if p is out of its film or glued); per pair the LDL^T factors of its cluster's band matrix
     (rows DIAG, SUB), u* (USTAR) and (A_c^-1)_pp (DINV); for a pair out of its film, its final
-    speed (C_OUT)."""
+    speed (C_OUT); at a cluster's first pair, PULLED: 1 if a bridge pulls every pair of the
+    cluster, -1 if it pulls some, 0 if none (:func:`_held`)."""
     cf, ci, x = R.C.cf, R.C.ci, W.vec
     n = R.f.shape[1]
     for p in range(n):
@@ -179,9 +196,10 @@ def clusters(R, W):
     for p in range(n):
         if not _in_film(R, p) or _in_film(R, ci[PRV, p]):
             continue
-        q, prev = p, -1                          # forward sweep: pivots, multipliers, L^-1 (-K)
+        q, prev, some, every = p, -1, False, True  # forward sweep: pivots, multipliers, L^-1 (-K)
         while _in_film(R, q):
             W.clus[q] = p
+            some, every = some or x[PULL, q] != 0.0, every and x[PULL, q] != 0.0
             if prev < 0:
                 x[DIAG, q], x[SUB, q], x[USTAR, q] = cf[CD, q], 0.0, -R.K[q]
             else:
@@ -189,6 +207,7 @@ def clusters(R, W):
                 x[DIAG, q] = cf[CD, q] - x[SUB, q] * cf[CR, prev]
                 x[USTAR, q] = -R.K[q] - x[SUB, q] * x[USTAR, prev]
             prev, q = q, ci[NXT, q]
+        x[PULLED, p] = (1.0 if every else -1.0) if some else 0.0
         e, nextp, q = 0.0, -1, prev              # backward sweep: u*, and the pivots from below
         while q >= 0 and W.clus[q] == p:
             z = x[USTAR, q] / x[DIAG, q]
@@ -236,12 +255,15 @@ def _mass(w):
 
 
 @hot
-def _reach(R, c, y, W, left):
-    """The most a cluster's internal motion can move its end sphere towards a neighbour pair
-    (``left``: the cluster lies left of it): the sum of mass shares times the largest opening
-    each of its gaps can still make (the chord bound of concave Phi on the box)."""
+def _reach(R, c, y, v, W, left):
+    """(reach, shift) of a cluster next to a pair out of its film (``left``: the cluster lies left
+    of it): the most its internal motion can move its end sphere towards that pair, the sum of
+    mass shares times the largest opening each of its gaps can still make (the chord bound of
+    concave Phi on the box; the film edge for a cluster its bridges hold, :func:`_held`); and
+    the sum of the shares times the speeds v, the end sphere's speed relative to the cluster's
+    centre of mass (towards the pair), which is its final speed's difference."""
     if c < 0:
-        return 0.0
+        return 0.0, 0.0
     S, ci, x = R.S, R.C.ci, W.vec
     q = c
     while ci[NXT, q] >= 0 and W.clus[ci[NXT, q]] == c:
@@ -254,19 +276,41 @@ def _reach(R, c, y, W, left):
     total = 0.0
     for i in range(lo_s, hi_s + 1):
         total += _mass(S.w[i])
-    acc, part = 0.0, 0.0
+    acc, shift, part = 0.0, 0.0, 0.0
     for p in range(lo_s, hi_s):
         part += _mass(S.w[p])
         if R.f[GLUE, p] != 0:
             continue
         share = part / total if left else (1.0 if total == np.inf else (total - part) / total)
+        shift += share * v[p]
+        if x[PULLED, c] != 0.0:
+            acc += share * (S.P[HF, p] - y[p])
+            continue
         phi_now = film_u(S, p, y[p]) / S.P[ALPHA, p]
         phi_hi = min((x[USTAR, p] + S.St * math.sqrt(x[ENERGY, c] * x[DINV, p])) / S.P[ALPHA, p], 0.0)
         room = S.P[HF, p] - y[p]
         if phi_now < 0.0:
             room = max(0.0, room * (1.0 - phi_hi / phi_now))
         acc += share * room
-    return acc
+    return acc, shift
+
+
+@hot
+def _held(R, c, E, y, res):
+    """Whether the bridges of cluster c (each of its pairs pulled, c_q > 0) hold it for ever:
+    with L = St E / 2 + sum_q c_q h_q (its relative kinetic energy plus the bridges' potential),
+    dL/dt = -sum_q F_film,q v_q <= 0 between contacts and contacts (e_dry <= 1) do not raise it,
+    and no gap can fall below its roughness gap; so pair p can reach its film edge only if
+    L - sum_q c_q h_min,q >= c_p (hf_p - h_min,p).  If that fails for every p (by a margin
+    ``res``, the resolution of the state), no bridge ever breaks and the cluster ends as one
+    body, its pairs shut, at its centre of mass's speed (module docstring)."""
+    S, ci = R.S, R.C.ci
+    excess, barrier, q = 0.5 * S.St * E, np.inf, c
+    while _in_film(R, q):
+        excess += S.P[CAP, q] * (y[q] - S.P[H_MIN, q])
+        barrier = min(barrier, S.P[CAP, q] * (S.P[HF, q] - S.P[H_MIN, q]))
+        q = ci[NXT, q]
+    return excess < barrier * (1.0 - max(res, 1e-12))
 
 
 @hot
@@ -284,12 +328,16 @@ def at_rest(R, y, v, res, W):
                 E += z * z / x[DIAG, q]
                 fastest = max(fastest, abs(v[q]))
                 q = ci[NXT, q]
+            if x[PULLED, p] != 0.0:              # held by its bridges, or not yet certain
+                if x[PULLED, p] < 0.0 or not _held(R, p, E, y, res):
+                    return -1.0
+                continue
             # every speed a zero of the rule: at rest, where the film forces (v f) vanish
             x[ENERGY, p] = 0.0 if fastest <= res else E
             if fastest <= res:
                 zero = max(zero, fastest)
     for p in range(n):
-        if W.clus[p] >= 0:
+        if W.clus[p] >= 0 and x[PULLED, W.clus[p]] == 0.0:
             z = _boxed(R, p, x[ENERGY, W.clus[p]], x, R.S.St * res)
             if z < 0.0:
                 return -1.0
@@ -297,25 +345,33 @@ def at_rest(R, y, v, res, W):
     for o in range(n):
         if R.f[GLUE, o] != 0 or R.f[INS, o] != 0:
             continue
-        if x[C_OUT, o] > res:
-            return -1.0
         cl = W.clus[ci[PRV, o]] if _in_film(R, ci[PRV, o]) else -1
         cr = W.clus[ci[NXT, o]] if _in_film(R, ci[NXT, o]) else -1
-        if y[o] - _reach(R, cl, y, W, True) - _reach(R, cr, y, W, False) < entry_gap(R.S, o):
+        reach_l, shift_l = _reach(R, cl, y, v, W, True)
+        reach_r, shift_r = _reach(R, cr, y, v, W, False)
+        if (cl >= 0 and x[PULLED, cl] != 0.0) or (cr >= 0 and x[PULLED, cr] != 0.0):
+            x[C_OUT, o] = v[o] + shift_l + shift_r     # K_o drifts: the centres of mass' speeds
+        if x[C_OUT, o] > res:
+            return -1.0
+        if y[o] - reach_l - reach_r < entry_gap(R.S, o):
             return -1.0
     return zero
 
 
 @jit
-def final_speeds(kin, now, res, x):
-    """The limit state of a certified phase: clusters and glued pairs at rest, the others at their
-    final speeds (at most ``res``: zero).  Returns the largest speed so taken as zero."""
+def final_speeds(R, kin, now, res, W):
+    """The limit state of a certified phase: clusters and glued pairs at rest (a cluster held by
+    its bridges shut, :func:`_held`), the others at their final speeds (at most ``res``: zero).
+    Returns the largest speed so taken as zero."""
     zero = 0.0
+    x = W.vec
     for p in range(now.x.shape[1]):
         w = 0.0 if kin.f[INS, p] != 0 or kin.f[GLUE, p] != 0 else x[C_OUT, p]
         if abs(w) <= res:
             zero, w = max(zero, abs(w)), 0.0
         now.x[V, p] = w
+        if W.clus[p] >= 0 and x[PULLED, W.clus[p]] != 0.0:
+            now.x[H, p], now.f[GLUE, p] = max(R.S.P[H_MIN, p], TINY), 1
     return zero
 
 
@@ -329,21 +385,21 @@ def integrated_phase(S, C, K, N, kin, lim, out, tr, n_tr, steps, nfev, W):
     W = lend_work(W)
     R = lend(reduced(S, C, K, kin, W))
     arm(R, W.armed)
-    coupled = n_inside(kin) >= 2
+    coupled = n_inside(kin) >= 2 or R.cap        # certified by its clusters, else (1-D) by sealed()
     if coupled and lim.certify:
         clusters(R, W)
     now = copy_into(kin, out)
     y, t = W.vec[Y], kin.t
     for p in range(y.size):
         y[p] = kin.x[H, p]
-    rhs(R, y, W.K[0])
+    rhs(R, t, y, W.K[0])
     nfev += 1
-    fire = start_signs(R, y, W.K[0], W.armed, W.signs, W.ev)
+    fire = start_signs(R, t, y, W.K[0], W.armed, W.signs, W.ev)
     if fire >= 0:
         return event_end(R, kin, fire, t, y, out), n_tr, steps, nfev
     h = N.first_step
     if not h > 0.0:
-        h = initial_step(R, y, W.K[0], lim.t_stop - t, N.max_step, N.rtol, N.atol, W.vec[TMP], W.vec[F1])
+        h = initial_step(R, t, y, W.K[0], lim.t_stop - t, N.max_step, N.rtol, N.atol, W.vec[TMP], W.vec[F1])
         nfev += 1
     if lim.record:
         n_tr = put_state(tr, n_tr, t, y, kin.x[V])
@@ -358,7 +414,7 @@ def integrated_phase(S, C, K, N, kin, lim, out, tr, n_tr, steps, nfev, W):
         return End(now if code == ST_T_MAX else copy_into(kin, out), LIMIT, code, 0.0), n_tr, steps, nfev
     if kind == SEALED:
         return End(now, SEALED, -1, 0.0), n_tr, steps, nfev
-    return End(now, FINAL, -1, max(edge, final_speeds(kin, now, lim.res, W.vec))), n_tr, steps, nfev
+    return End(now, FINAL, -1, max(edge, final_speeds(R, kin, now, lim.res, W))), n_tr, steps, nfev
 
 
 @hot
@@ -376,7 +432,7 @@ def _advance(S, C, R, W, N, lim, coupled, t, h, x, f, tr, n_tr, steps, nfev):
         h = min(h, N.max_step, lim.t_stop - t)
         if not 10.0 * abs(np.nextafter(t, np.inf) - t) <= h < np.inf or rejected > MAX_REJECTED:
             return LIMIT, ST_STEP_SIZE, t, 0.0, n_tr, steps, nfev
-        step(R, y, h, W.K, y_new, tmp)
+        step(R, t, y, h, W.K, y_new, tmp)
         nfev += 6
         if not (dopri.finite(y_new) and dopri.finite(W.K[6])):      # a gap through zero
             h, rejected = 0.25 * h, rejected + 1.0
@@ -387,13 +443,13 @@ def _advance(S, C, R, W, N, lim, coupled, t, h, x, f, tr, n_tr, steps, nfev):
             continue
         steps += 1
         dense.coefficients(W.K, W.Q)
-        k, s = first_crossing(R, y, h, W.Q, W.armed, W.signs, W.ev, N.atol, N.rtol)
+        k, s = first_crossing(R, t, y, h, W.Q, W.armed, W.signs, W.ev, N.atol, N.rtol)
         if lim.record:
             n_tr = _samples(R, y, h, W.Q, k, s, t, x, tr, n_tr)
         if k >= 0:
             dense.evaluate(y, h, W.Q, s, tmp)
             return EVENT, k, t + s * h, 0.0, n_tr, steps, nfev
-        update_signs(R, y_new, W.armed, W.signs, N.atol, N.rtol)
+        update_signs(R, t + h, y_new, W.armed, W.signs, N.atol, N.rtol)
         t = t + h
         for p in range(y.size):
             y[p], W.K[0, p] = y_new[p], W.K[6, p]
@@ -421,6 +477,6 @@ def _samples(R, y, h, Q, k, s, t, x, tr, n_tr):
         if k >= 0 and sj >= s:
             break
         dense.evaluate(y, h, Q, sj, x[H])
-        velocities(R.S, R.C, R.f, R.x0[H], R.x0[V], x[H], R.vec[U], x[V])
+        speeds(R, t + sj * h, x[H], x[V])
         n_tr = put_state(tr, n_tr, t + sj * h, x[H], x[V])
     return n_tr

@@ -18,9 +18,15 @@ K_p are the paper's K1, K2); the speeds are functions of the gaps, v = (K + A u)
 where p alone is in its film, its neighbours' speeds are c - lam v_p with lam_l = W_L / A_pp and
 lam_r = W_R / A_pp (1/2 for equal spheres: the centre of mass of L and R moves uniformly).
 
+A capillary bridge (§6.1) adds to pair p's force a constant attraction c_p (layout row CAP) while
+its films overlap: F_p = alpha_p f_p(h_p) v_p - c_p.  Then dK/dt = A c exactly, so the invariants
+of a phase grow linearly in time, K(t) = K(t0) + (t - t0) A c, and the speeds stay algebraic in the
+gaps and the time: v = v(h; t0) + (t - t0) A c / St (:func:`drift`).  Inside a body a bridge is an
+internal force (it only adds to its own pair's contact force below).
+
 A glued pair g inside a body B = (part left of g) + (part right of g), pushed by the active pairs a
 and b at B's ends, carries the contact force N_g = wA F_a + wB F_b with wA = M_right / M_B,
-wB = M_left / M_B: compressive while positive; where it would turn tensile the pair comes free
+wB = M_left / M_B, plus its own bridge's pull c_g: compressive while positive; where it would turn tensile the pair comes free
 (:mod:`stokescradle.machine`).
 """
 from collections import namedtuple
@@ -28,8 +34,8 @@ from collections import namedtuple
 import numpy as np
 
 from ..jit import hot, inline, jit
-from ..layout import ALPHA, HF
-from ..state import GLUE, H, V
+from ..layout import ALPHA, CAP, HF
+from ..state import GLUE, H, INS, V
 from .forces import f_jit, phi_jit, phi_step_jit as phi_step
 
 #: rows of ``cf`` (floats) and ``ci`` (integers): A_pp, A_p,prv, A_p,nxt, lam_l, lam_r of an
@@ -139,18 +145,48 @@ def velocities(S, C, f, h0, v0, h, du, v):
 
 
 @inline
-def force(S, p, h, v):
-    """The film force of pair p (positive: repulsive), on the first pair's force scale."""
-    return S.P[ALPHA, p] * f_jit(h, S.P[HF, p]) * v
+def bridge(S, f, p):
+    """The pull of pair p's capillary bridge (module docstring): c_p while its films overlap."""
+    return S.P[CAP, p] if f[INS, p] != 0 else 0.0
+
+
+@inline
+def force(S, f, p, h, v):
+    """The force of pair p's liquid (positive: repulsive), on the first pair's force scale: its
+    film's (2.2) less its bridge's pull (``f``: the state flags)."""
+    return S.P[ALPHA, p] * f_jit(h, S.P[HF, p]) * v - bridge(S, f, p)
 
 
 @hot
-def contact_force(S, C, g, h, v):
+def contact_force(S, C, f, g, h, v):
     """N_g of glued pair g (module docstring): positive while it is pushed shut."""
-    N = 0.0
+    N = bridge(S, f, g)
     a, b = C.ci[GA, g], C.ci[GB, g]
     if a >= 0:
-        N += C.cf[WA, g] * force(S, a, h[a], v[a])
+        N += C.cf[WA, g] * force(S, f, a, h[a], v[a])
     if b >= 0:
-        N += C.cf[WB, g] * force(S, b, h[b], v[b])
+        N += C.cf[WB, g] * force(S, f, b, h[b], v[b])
     return N
+
+
+@jit
+def bridged(S, f):
+    """Whether any capillary bridge pulls (an active or a glued pair): a 1-D phase is then not
+    the exact path of (5.3), nor a glued pair's contact force of one sign along it."""
+    for p in range(f.shape[1]):
+        if bridge(S, f, p) != 0.0:
+            return True
+    return False
+
+
+@hot
+def drift(S, C, f, c, D):
+    """D = A c / St (module docstring) into ``D``, 0 for glued pairs (``c`` scratch, left holding
+    the active pairs' pulls); returns whether any bridge pulls an active pair."""
+    pulled = False
+    for p in range(c.size):
+        c[p] = 0.0 if f[GLUE, p] != 0 else bridge(S, f, p)
+        pulled = pulled or c[p] != 0.0
+    for p in range(c.size):
+        D[p] = 0.0 if f[GLUE, p] != 0 else band(C.cf, C.ci, c, p) / S.St
+    return pulled

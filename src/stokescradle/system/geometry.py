@@ -12,6 +12,10 @@ h12_0, speeds on V.  Then
 * the glass-transition group of pair p is Pg_p = Pg a_12 / a_p (6.4), (6.7), and the
   elastohydrodynamic coefficient c_e,p = c_e (a_p / a_12)**(3/5) (6.3): the same liquid and solid,
   a different curvature;
+* a capillary bridge (§6.1) pulls pair p with 2 pi a_p sigma_p while its films overlap, which on
+  that scale is (a_p / a_12) / Ca_p with Ca_p = 3 mu a_12 V / (sigma_p h12_0), the modified
+  capillary number of §2 on the first pair's scales (one liquid: one Ca for every pair); the
+  reduced radius a_p is the Derjaguin form DEM codes use for unequal spheres (R = 2 a_p);
 * an isolated pair p closing at v has the Stokes number St (m_p / m_12) (a_12 / a_p)**2 v / V on its
   own scales of force and inertia (:func:`pair_St`), which is how the closed forms of §5.2 apply to
   it (with lengths on its own film).
@@ -60,14 +64,20 @@ def pair_St(St, a, m, v=1.0):
     return St * (m / m[..., :1]) * (a[..., :1] / a) ** 2 * v
 
 
-def rows(St, radii, masses, films, gaps, velocities, h_min, Pg, c_e, e_dry, glued):
+def capillary(a, Ca):
+    """Per pair the bridge's pull (a_p / a_12) / Ca_p (module docstring), 0 where Ca = inf."""
+    a, Ca = np.asarray(a, float), np.asarray(Ca, float)
+    return np.where(np.isinf(Ca), 0.0, (a / a[..., :1]) / np.where(np.isinf(Ca), 1.0, Ca))
+
+
+def rows(St, radii, masses, films, gaps, velocities, h_min, Pg, c_e, e_dry, glued, Ca):
     """The machine's per-pair and per-sphere rows (:mod:`stokescradle.layout`) of m chains of N
     spheres: per sphere (m, N) ``radii``, ``masses``, ``velocities``; per pair (m, N - 1)
-    ``films``, ``gaps``, ``h_min`` (nan: off), ``e_dry``, ``glued``; per chain (m) ``St``, ``Pg``,
+    ``films``, ``gaps``, ``h_min`` (nan: off), ``e_dry``, ``glued``, ``Ca`` (inf: no bridge); per chain (m) ``St``, ``Pg``,
     ``c_e`` (nan: off).  Returns (per_pair, per_sphere) dicts keyed by the layout's names."""
     g = pairs(radii, masses)
     crit = criteria(g["a"], h_min, Pg, c_e)
     u = np.asarray(velocities, float)
     per_pair = dict(hf=films, h0=gaps, v0=u[:, :-1] - u[:, 1:], alpha=g["alpha"], e_dry=e_dry,
-                    glued=np.asarray(glued, float), **crit)
+                    glued=np.asarray(glued, float), cap=capillary(g["a"], Ca), **crit)
     return per_pair, dict(w=g["w"])
