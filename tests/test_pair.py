@@ -46,7 +46,7 @@ def _phase(St, hf, h0, v0, h_min=0.05, Pg=None, outer=None):
     arrays = dict(St=np.array([St]), radii=np.ones((1, 3)), masses=np.ones((1, 3)), films=np.array([[1.0, hf23]]),
                   gaps=np.array([[h0, h1]]), velocities=u, h_min=np.array([[h_min, h_min]]),
                   Pg=np.array([np.nan if Pg is None else Pg]), c_e=np.array([np.nan]), e_dry=np.ones((1, 2)),
-                  glued=np.zeros((1, 2)))
+                  glued=np.zeros((1, 2)), Ca=np.full((1, 2), np.inf))
     St_, pairs, spheres = runner.pack(arrays)
     S = layout.scene(St_[0], pairs[0], spheres[0])
     kin = layout.initial(pairs[0], new_state(2))

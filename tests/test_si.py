@@ -80,6 +80,25 @@ def test_capillary_number_of_section_6_1_warns():
     assert reg.h_over_a == pytest.approx(dict(h12_0=0.01))
 
 
+def test_the_water_example_with_its_bridges():
+    """§6.1's water example as a collision with its bridges: Ca = 4.11 (cos theta in it), the
+    collision at that Ca, and a contact angle of 60 degrees doubling Ca."""
+    ph = Physical(radius=2e-3, density=2500.0, viscosity=1e-3, h12_0=1e-5, v1_0=1.0, h_b=1e-6, sigma=0.073)
+    assert ph.Ca == pytest.approx(3e-6 / (0.073 * 1e-5), rel=1e-12)
+    assert ph.collision().Ca == math.inf and ph.collision(capillary=True).Ca == ph.Ca
+    assert replace(ph, theta=60.0).Ca == pytest.approx(2 * ph.Ca, rel=1e-12)
+    wet, paper = simulate(**_kw(ph.collision(capillary=True))), simulate(**_kw(ph.collision()))
+    assert wet.reason == paper.reason == "certified" and wet.e23 < paper.e23
+    with pytest.raises(ValueError, match="sigma: capillary=True needs the surface tension"):
+        replace(ph, sigma=None).collision(capillary=True)
+    with pytest.raises(ValueError, match=r"theta = 90.0 is out of range: theta must be in \[0, 90\)"):
+        replace(ph, theta=90.0)
+
+
+def _kw(c):
+    return dict(St=c.St, h_min=c.h_min, e_dry=c.e_dry, hf23=c.hf23, d23=c.d23, Ca=c.Ca)
+
+
 def test_a_thick_film_warns_with_section_2():
     ph = Physical(radius=2e-3, density=2500.0, viscosity=0.1, h12_0=2e-4, v1_0=1.0, h_b=1e-6)
     with pytest.warns(RegimeWarning, match=r"^h12_0/a = 0\.2 > 0\.1: .*§2"):

@@ -27,9 +27,19 @@ integrated by Dormand-Prince 5(4), or by a scipy solver as a stepper of this sam
   pair) and whether, after the first contact, every pair was out of its film at once (the ``FS/``
   prefix).
 
+Capillary bridges (``Ca`` finite, §6.1): a pair whose films overlap is pulled by its bridge
+(:mod:`stokescradle.system.coupling`).  The invariants then drift linearly in time, so the
+reduced system stays exact but depends on t; a 1-D phase with a bridge is no longer the path of
+(5.3) and is integrated like the coupled ones (the least model that is exact there), and a
+resting contact counts the bridge's pull as pushing it shut.  A cluster whose kinetic energy
+plus bridge potential cannot reach any film edge ends as one body (the energy certificate of
+:func:`stokescradle.phases.coupled.at_rest`), without following the contacts, ever slower,
+that bring it to rest shut.
+
 The run ends when a phase proves that nothing can happen again (FINAL): no pair closing in free
 flight; the moving pair of a 1-D phase stalling in its film while no other pair comes; the
-at-rest certificate of the coupled phase.  The final speeds follow exactly (from the invariants).
+at-rest certificate of the coupled phase.  The final speeds follow exactly (from the invariants,
+or for a cluster its bridges hold, from its centre of mass).
 
 Exact zeros.  A final relative speed that is zero in exact arithmetic comes out of the arithmetic
 as a few units of round-off (figure 9 at St = 8: with e_dry = 1 and equal films the pairwise
@@ -373,7 +383,7 @@ def attempt(S, pairs, N, rec, ev, tr, ph, B):
     book, n_ev, status = begin(S, kin, B.C, N, ev)
     spare = B.nxt
     n_tr, n_ph, steps, nfev = np.int64(0), np.int64(0), np.int64(0), np.int64(0)
-    final, decisive, exact, replay = copy_into(kin, B.final), 0.0, N.exact_pairs, False
+    final, decisive, handed, replay = copy_into(kin, B.final), 0.0, False, False
     first = B.first
     while status == RUNNING or replay:
         res, book = resolution(S, B.C, N, kin, book, B.Ku)
@@ -387,7 +397,7 @@ def attempt(S, pairs, N, rec, ev, tr, ph, B):
         if kind == FREE:
             end, n_tr = free_phase(S, kin, lim, spare, tr, n_tr)
             used = CLOSED
-        elif kind != COUPLED and exact and not bridged(S, kin.f):
+        elif kind != COUPLED and (handed or (N.exact_pairs and not bridged(S, kin.f))):
             end, n_tr = pair_phase(S, B.C, kin, lim, spare, tr, n_tr)
             used = QUADRATURE
         else:
@@ -399,7 +409,7 @@ def attempt(S, pairs, N, rec, ev, tr, ph, B):
             n_tr = put_state(tr, n_tr, end.kin.t, end.kin.x[H], end.kin.x[V])
             break
         n_ph = put_row(ph, n_ph, kin.t, float(kind), float(used))
-        exact = N.exact_pairs or end.kind == SEALED
+        handed = end.kind == SEALED            # the stall's fate sealed: the exact path takes over
         if end.kind == FINAL:
             final, decisive, n_tr = copy_into(end.kin, B.final), end.zero, n_first
         elif rec.record:

@@ -339,7 +339,9 @@ class Physical:
     default d23 + hf23); viscosity mu (Pa s); v1_0 impact speed (m/s).  Rebound criteria, each
     optional: roughness h_b (m); Young's modulus E (Pa) and Poisson ratio nu (for h_e); glass
     transition pressure p_gt (Pa).  With several, the largest critical gap applies (§6.3).
-    sigma: surface tension (N/m), optional (None: unknown, Ca not checked).
+    sigma: surface tension (N/m), optional (None: unknown, Ca not checked); theta: the contact
+    angle (degrees, in [0, 90), default 0); the bridge pulls with 2 pi a* sigma cos(theta)
+    (§6.1, a* = radius / 2), included in :meth:`collision` with ``capillary=True`` (:attr:`Ca`).
 
     Refused as impossible: a film (h12_0, hf23) not thinner than the radius; a density (given, or
     mass over volume) outside [1.2, 23000] kg/m3, from air (the paper neglects the air, §2) to
@@ -365,6 +367,7 @@ class Physical:
     h_b: float | None = None
     doublet: bool = False
     sigma: float | None = None
+    theta: float = 0.0
 
     def __post_init__(self):
         for k in ("radius", "viscosity", "h12_0", "v1_0"):
@@ -377,6 +380,7 @@ class Physical:
             if v is not None:
                 check(k, v, finite(k, v) > 0, "> 0 (SI units)")
         check("d23", self.d23, finite("d23", self.d23) >= 0, ">= 0 (SI units)")
+        check("theta", self.theta, 0 <= finite("theta", self.theta) < 90, "in [0, 90) degrees (a wetting liquid)")
         if (self.E is None) != (self.nu is None):
             raise ValueError("E/nu: give both Young's modulus E and Poisson ratio nu, or neither")
         if self.nu is not None:
@@ -435,6 +439,14 @@ class Physical:
         return (3.0 * math.pi * theta * self.viscosity * self.a ** 1.5 * v_r / math.sqrt(2.0)) ** 0.4
 
     @property
+    def Ca(self) -> float | None:
+        """The modified capillary number 3 mu a* v1_0 / (sigma cos(theta) h12_0) of §2, §6.1
+        (None without sigma)."""
+        if self.sigma is None:
+            return None
+        return 3.0 * self.viscosity * self.a * self.v1_0 / (self.sigma * math.cos(math.radians(self.theta)) * self.h12_0)
+
+    @property
     def Pg(self) -> float:
         """Eq. (6.7): Pg = p_gt h12_0**2 / (3 mu a v1_0)."""
         return self.p_gt * self.h12_0 ** 2 / (3.0 * self.viscosity * self.a * self.v1_0)
@@ -444,8 +456,11 @@ class Physical:
         """Pg St = m p_gt h12_0**2 / (18 pi mu**2 a**3), independent of v1_0 (§6.4)."""
         return self.Pg * self.St
 
-    def collision(self, criteria: tuple[str, ...] = ("roughness", "glass", "ehd")) -> Collision:
-        """Dimensionless :class:`Collision`; ``criteria`` selects which available criteria apply."""
+    def collision(self, criteria: tuple[str, ...] = ("roughness", "glass", "ehd"), capillary: bool = False) -> Collision:
+        """Dimensionless :class:`Collision`; ``criteria`` selects which available criteria apply;
+        ``capillary`` adds the bridges at :attr:`Ca` (sigma needed)."""
+        if flag("capillary", capillary) and self.sigma is None:
+            raise ValueError("sigma: capillary=True needs the surface tension sigma (N/m)")
         unknown = set(criteria) - {"roughness", "glass", "ehd"}
         if unknown:
             raise ValueError(f"criteria = {sorted(unknown)!r} is out of range: criteria must be among "
@@ -460,7 +475,7 @@ class Physical:
         hf23 = (self.hf23 if self.hf23 is not None else self.h12_0) / self.h12_0
         h23_0 = None if self.h23_0 is None else self.h23_0 / self.h12_0
         return Collision(St=self.St, e_dry=self.e_dry, hf23=hf23, d23=self.d23 / self.h12_0,
-                         h23_0=h23_0, doublet=self.doublet,
+                         h23_0=h23_0, doublet=self.doublet, Ca=self.Ca if capillary else math.inf,
                          rebound="largest" if len(crit) > 1 else "single", **crit)
 
     def at_St(self, St: float) -> "Physical":

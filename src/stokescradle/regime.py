@@ -97,7 +97,7 @@ class Regime:
 def report(ph) -> Regime:
     """The :class:`Regime` of a validated Physical ``ph`` (warns nothing: :meth:`Regime.warn` does)."""
     v, a = ph.v1_0, ph.a
-    Ca = None if ph.sigma is None else 3.0 * ph.viscosity * a * v / (ph.sigma * ph.h12_0)
+    Ca = ph.Ca
     films = {"h12_0": ph.h12_0} if ph.hf23 is None else {"h12_0": ph.h12_0, "hf23": ph.hf23}
     h_over_a = {k: h / a for k, h in films.items()}
     t_h = None
@@ -111,7 +111,8 @@ def report(ph) -> Regime:
     failures = []
     if Ca is not None and Ca < CA_MIN:
         failures.append(f"Ca = {Ca:.3g} < {CA_MIN:g}: capillary forces are not negligible against the viscous "
-                        "ones, which the model assumes (§6.1)")
+                        "ones, which the paper's model assumes (§6.1; collision(capillary=True) includes the "
+                        "bridges)")
     for k, x in h_over_a.items():
         if x > THIN_MAX:
             failures.append(f"{k}/a = {x:.3g} > {THIN_MAX:g}: the film is not thin against the reduced radius "

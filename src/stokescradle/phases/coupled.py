@@ -24,6 +24,15 @@ mass move uniformly) and its gap is h_o - c_o t - sum(beta_k dh_k) - sum(gamma_k
 beta_k, gamma_k the shares of c1's mass left of pair k and of c2's right of it: with c_o <= 0 and
 the largest gaps the boxes allow, it never enters if that bound stays beyond its entry gap.
 For three equal spheres this is the certificate of Davis's K1, K2 with E = v12**2 + v12 v23 + v23**2.
+
+With capillary bridges (``Reduced.cap``) the speeds drift, v = (K + A u(h)) / St + (t - t0) A c / St,
+and the time is an argument of the right-hand side and the events.  A cluster whose pairs all
+have bridges has no rest point u* (the bridges pull its gaps shut) but the Lyapunov function
+L = St E / 2 + sum c h: it is held for ever when L cannot reach any film edge (:func:`_held`),
+and ends as one body at its centre of mass's speed; a neighbour pair out of its film then closes
+at the difference of the clusters' centre-of-mass speeds, computed from the speeds directly
+(:func:`_reach`), since its own invariant drifts with theirs.  A cluster with bridges on some
+pairs only is not certified until those are shut (glued) or gone.
 """
 import math
 from collections import namedtuple
@@ -254,6 +263,21 @@ def _mass(w):
     return np.inf if w == 0.0 else 1.0 / w
 
 
+@inline
+def _span(R, c, W):
+    """The spheres lo..hi of cluster c: its active pairs' bodies, glued pairs at its ends too."""
+    ci = R.C.ci
+    q = c
+    while ci[NXT, q] >= 0 and W.clus[ci[NXT, q]] == c:
+        q = ci[NXT, q]
+    lo_s, hi_s = c, q + 1
+    while lo_s > 0 and R.f[GLUE, lo_s - 1] != 0:
+        lo_s -= 1
+    while hi_s < R.f.shape[1] and R.f[GLUE, hi_s] != 0:
+        hi_s += 1
+    return lo_s, hi_s
+
+
 @hot
 def _reach(R, c, y, v, W, left):
     """(reach, shift) of a cluster next to a pair out of its film (``left``: the cluster lies left
@@ -264,15 +288,8 @@ def _reach(R, c, y, v, W, left):
     centre of mass (towards the pair), which is its final speed's difference."""
     if c < 0:
         return 0.0, 0.0
-    S, ci, x = R.S, R.C.ci, W.vec
-    q = c
-    while ci[NXT, q] >= 0 and W.clus[ci[NXT, q]] == c:
-        q = ci[NXT, q]
-    lo_s, hi_s = c, q + 1                        # the cluster's spheres, glued ones at its ends too
-    while lo_s > 0 and R.f[GLUE, lo_s - 1] != 0:
-        lo_s -= 1
-    while hi_s < R.f.shape[1] and R.f[GLUE, hi_s] != 0:
-        hi_s += 1
+    S, x = R.S, W.vec
+    lo_s, hi_s = _span(R, c, W)
     total = 0.0
     for i in range(lo_s, hi_s + 1):
         total += _mass(S.w[i])
@@ -296,20 +313,23 @@ def _reach(R, c, y, v, W, left):
 
 
 @hot
-def _held(R, c, E, y, res):
-    """Whether the bridges of cluster c (each of its pairs pulled, c_q > 0) hold it for ever:
-    with L = St E / 2 + sum_q c_q h_q (its relative kinetic energy plus the bridges' potential),
-    dL/dt = -sum_q F_film,q v_q <= 0 between contacts and contacts (e_dry <= 1) do not raise it,
-    and no gap can fall below its roughness gap; so pair p can reach its film edge only if
-    L - sum_q c_q h_min,q >= c_p (hf_p - h_min,p).  If that fails for every p (by a margin
-    ``res``, the resolution of the state), no bridge ever breaks and the cluster ends as one
-    body, its pairs shut, at its centre of mass's speed (module docstring)."""
-    S, ci = R.S, R.C.ci
-    excess, barrier, q = 0.5 * S.St * E, np.inf, c
-    while _in_film(R, q):
+def _held(R, c, E, y, res, W):
+    """Whether the bridges of cluster c hold it for ever: with L = St E / 2 + sum_q c_q h_q over
+    the pairs q of its spheres, glued ones too (its relative kinetic energy plus the bridges'
+    potential), dL/dt = -sum_q F_film,q v_q <= 0 between contacts, contacts (e_dry <= 1) and
+    resting contacts do not raise it, and no gap falls below its roughness gap; so pair p can
+    reach its film edge only if L - sum_q c_q h_min,q >= c_p (hf_p - h_min,p).  If that fails
+    for every p (by a margin ``res``, the resolution of the state), no bridge ever breaks and the
+    cluster ends as one body, its pairs shut, at its centre of mass's speed (module docstring).
+    A pair of the cluster without a bridge (c_q = 0) could leave with any energy: not held."""
+    S = R.S
+    lo_s, hi_s = _span(R, c, W)
+    excess, barrier = 0.5 * S.St * E, np.inf
+    for q in range(lo_s, hi_s):
+        if R.f[INS, q] == 0 or S.P[CAP, q] == 0.0:
+            return False
         excess += S.P[CAP, q] * (y[q] - S.P[H_MIN, q])
         barrier = min(barrier, S.P[CAP, q] * (S.P[HF, q] - S.P[H_MIN, q]))
-        q = ci[NXT, q]
     return excess < barrier * (1.0 - max(res, 1e-12))
 
 
@@ -329,7 +349,7 @@ def at_rest(R, y, v, res, W):
                 fastest = max(fastest, abs(v[q]))
                 q = ci[NXT, q]
             if x[PULLED, p] != 0.0:              # held by its bridges, or not yet certain
-                if x[PULLED, p] < 0.0 or not _held(R, p, E, y, res):
+                if x[PULLED, p] < 0.0 or not _held(R, p, E, y, res, W):
                     return -1.0
                 continue
             # every speed a zero of the rule: at rest, where the film forces (v f) vanish
