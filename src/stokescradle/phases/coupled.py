@@ -367,13 +367,12 @@ def at_rest(R, y, v, res, W):
             continue
         cl = W.clus[ci[PRV, o]] if _in_film(R, ci[PRV, o]) else -1
         cr = W.clus[ci[NXT, o]] if _in_film(R, ci[NXT, o]) else -1
-        reach_l, shift_l = _reach(R, cl, y, v, W, True)
-        reach_r, shift_r = _reach(R, cr, y, v, W, False)
         if (cl >= 0 and x[PULLED, cl] != 0.0) or (cr >= 0 and x[PULLED, cr] != 0.0):
-            x[C_OUT, o] = v[o] + shift_l + shift_r     # K_o drifts: the centres of mass' speeds
+            # K_o drifts: its final speed from the centres of mass' speeds
+            x[C_OUT, o] = v[o] + _reach(R, cl, y, v, W, True)[1] + _reach(R, cr, y, v, W, False)[1]
         if x[C_OUT, o] > res:
             return -1.0
-        if y[o] - reach_l - reach_r < entry_gap(R.S, o):
+        if y[o] - _reach(R, cl, y, v, W, True)[0] - _reach(R, cr, y, v, W, False)[0] < entry_gap(R.S, o):
             return -1.0
     return zero
 
