@@ -16,7 +16,10 @@ an event cannot change sign within a step when its value at the start exceeds |h
 * ``first_crossing``: every enabled event sampled at ``N_SAMPLES`` points of an accepted step, the
   first crossing bracketed and refined by Brent's method to ``XTOL`` of the step; a return to zero
   within one sampling interval after a zero start (a bounce of any height) is found by a
-  geometric search towards it;
+  geometric search towards it; an affine event whose component turns back between two samples
+  of one sign (a gap that peaks just past its film edge and falls back, a graze) is tested at
+  that turning point, found by Brent's method on the interpolant's derivative, so that a
+  crossing and recrossing within one sampling interval is not missed;
 * ``update_signs``: the signs at the end of an accepted step with no crossing.
 
 :func:`scratch` allocates the rows these need (the sign carried along the step and where it was
@@ -84,6 +87,30 @@ def crossed(left, right, direction):
     return left * right < 0
 
 
+@inline
+def _slope(args, s):
+    """d y_i / ds on a step's interpolant (``args``: Q, i)."""
+    Q, i = args
+    return Q[i, 0] + s * (2.0 * Q[i, 1] + s * (3.0 * Q[i, 2] + s * 4.0 * Q[i, 3]))
+
+
+_turn = brentq_for(_slope)
+
+
+@inline
+def _graze(Q, code, left, s_a, s_b):
+    """The turning point in (s_a, s_b) of an affine event's component (value y_i - c, of sign
+    ``left`` at both samples) where it comes closest to zero: a maximum if left < 0, a minimum if
+    left > 0; -1 if it has none there (the component moves away from zero, or is not affine)."""
+    i = code // 10 - 1
+    if i < 0:
+        return -1.0
+    da, db = _slope((Q, i), s_a), _slope((Q, i), s_b)
+    if (left < 0.0 and da > 0.0 and db < 0.0) or (left > 0.0 and da < 0.0 and db > 0.0):
+        return _turn((Q, i), s_a, s_b, XTOL, 4.0 * EPS)
+    return -1.0
+
+
 def _locate_for(on_step):
     """The compiled ``locate(args, s_a, s_b, left)``: the crossing in (s_a, s_b] of the event
     ``on_step``, whose sign at s_a is ``left`` (the bracket shrunk towards s_a first if the sign
@@ -141,6 +168,17 @@ def events_for(fun):
                     fire = k
         return fire
 
+    @inline
+    def _grazed(evargs, k, t0, y0, h, Q, code, left, s_a, s_b, W, atol, rtol):
+        """The turning point of :func:`_graze` if the event has crossed there, else -1."""
+        s_t = _graze(Q, code, left, s_a, s_b)
+        if s_t < 0.0:
+            return -1.0
+        y = W[BEHIND]
+        evaluate(y0, h, Q, s_t, y)
+        mid = sign_of(fun(evargs, k, t0 + s_t * h, y), noise(y, code, atol, rtol))
+        return s_t if crossed(left, mid, _direction(code)) else -1.0
+
     @hot
     def first_crossing(evargs, t0, y0, h, Q, armed, signs, W, atol, rtol):
         hit, s_hit = -1, np.inf
@@ -164,8 +202,12 @@ def events_for(fun):
                 if s_left[k] < 0.0:
                     continue
                 right = sign_of(fun(evargs, k, t0 + s * h, y), noise(y, armed[k], atol, rtol))
-                if crossed(left[k], right, _direction(armed[k])):
-                    s_root = locate((evargs, k, t0, y0, h, Q, W[AHEAD]), s_left[k], s, left[k])
+                s_end = s if crossed(left[k], right, _direction(armed[k])) else -1.0
+                if s_end < 0.0 and right == left[k]:
+                    s_end = _grazed(evargs, k, t0, y0, h, Q, armed[k], left[k], (j - 1) / N_SAMPLES, s, W,
+                                    atol, rtol)
+                if s_end >= 0.0:
+                    s_root = locate((evargs, k, t0, y0, h, Q, W[AHEAD]), s_left[k], s_end, left[k])
                     if s_root < s_hit:
                         hit, s_hit = k, s_root
                     s_left[k] = -1.0               # this event has crossed: look no further
