@@ -36,6 +36,7 @@ include: "workflow/rules/methods.smk"
 include: "workflow/rules/docs.smk"
 include: "workflow/rules/models.smk"
 include: "workflow/rules/chains.smk"
+include: "workflow/rules/capillary.smk"
 include: "workflow/rules/lammps.smk"
 
 
@@ -58,6 +59,11 @@ rule all:
         expand(
             "figures/{study}.{ext}",
             study=["cradle", "striker", "wall"],
+            ext=["csv", "json", "pdf"],
+        ),
+        expand(
+            "figures/capillary_{study}.{ext}",
+            study=["St_s", "map", "fig14"],
             ext=["csv", "json", "pdf"],
         ),
         expand(

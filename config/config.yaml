@@ -130,6 +130,7 @@ notebooks:                             # literate notebooks, executed and render
     06_speed_accuracy: {title: "Speed against accuracy: the work-precision and stability charts, read for a user choosing a method", figures: 2}
     08_dem: {title: "For discrete-element modellers: where the sequential and soft-sphere models fail, a wet-restitution table, and the paper's law in LAMMPS", figures: 3}
     09_chains: {title: "Chains of N spheres (the project's study): the wet Newton's cradle, a striker of another size, a sphere against a wall", figures: 3}
+    10_capillary: {title: "Capillary bridges (§6.1, the paper's first future study): St_s against Ca, figures 8 and 14 at finite Ca, §6.1's water example", figures: 3}
     07_paper_check: {title: "The paper check: every quoted number against the converged one and the paper's RK2, with the evidence", figures: 1}
 
 methods:                               # the speed-against-accuracy and stability studies
@@ -174,6 +175,26 @@ chains:
     e_dry: [1.0, 0.9, 0.5]
     h_min: 0.05
     caption: "A sphere against a plane wall (the chain's second member of infinite radius and mass): e_wet simulated (circles) on the two-sphere closed form (5.11) with the pair's St built from the sphere's own mass and radius (lines). Bottom: their difference, at round-off."
+
+# Capillary bridges (§6.1; stokescradle.capillary, figures/capillary_{St_s,map,fig14}.{csv,json,pdf}).
+# Ca = 3 mu a v_r / (sigma h12_0); the paper's Ca = inf is always added. A map takes its grid,
+# bisection and scene from its paper figure (figures: fig08, fig14), Ca one more parameter.
+capillary:
+  St_s:
+    Ca: {start: 0.1, stop: 1.0e+4, num: 21, scale: log}
+    quote: [1.0, 4.0, 30.0, 1000.0]    # computed as well, and quoted in the caption
+    h_min: 0.05
+    e_dry: [0.9, 1.0]
+    xtol: 1.0e-8                       # relative, the bisection of St_s on the certified outcome
+    caption: "St_s of an isolated equal pair (films touching) with a capillary bridge pulling with 1/Ca while its films overlap, bisected on the certified outcome of the exact model (FA or FS) to 1e-8 (within 3e-6 of an independent scipy shooting, tests/test_capillary_figures.py); dashed: the paper's Ca -> inf value (5.11). Bottom: the excess over (5.11), which falls as Ca^(-3/5): the bridge decides near St_s, where the rebound reaches the film edge slowly, even at large Ca."
+  map:
+    figure: fig08
+    Ca: [1.0, 4.0, 30.0]
+    caption: "Figure 8's outcome map (St against h_min, simultaneous collision, hf23 = h23_0 = 2, e_dry = 1; its grid and bisected boundaries) at Ca = 1, 4, 30 and the paper's Ca = inf; crosses: grid cells whose outcome the bridge changes."
+  fig14:
+    figure: fig14
+    Ca: [4.0]
+    caption: "Figure 14's outcome map (St against d23, e_dry = 0.9, h_min = 0.05, equal films; its grid and bisected boundaries) at Ca = 4 (§6.1's water example); dashed: the boundaries at the paper's Ca = inf; crosses: grid cells whose outcome the bridge changes."
 
 # The paper's law in LAMMPS against the exact model (figures/lammps.{csv,pdf}, stokescradle.lammps.study)
 lammps:

@@ -44,7 +44,17 @@ def test_every_marker_names_a_generated_block(path):
     names = {m.group("name") for m in MARKER.finditer(path.read_text())}
     models = pd.DataFrame(dict(panel=["map", "convergence", "convergence"], scene="s", model="soft",
                                outcome="FA", exact_outcome="FA", stiffness=[None, 1e3, 1e4], error=[None, 0.3, 0.1]))
-    assert names <= set(blocks(CHECK, SCAN, models, LAMMPS))
+    assert names <= set(blocks(CHECK, SCAN, models, LAMMPS, CAPILLARY))
+
+
+CAPILLARY = (pd.DataFrame(dict(e_dry=[0.9, 1.0], Ca=4.0, St_s=[4.68, 4.28], St_s_paper=[3.37, 3.19], quoted=True)),
+             {"fig08": pd.DataFrame(dict(kind="cell", Ca=[4.0, 4.0, float("inf")], changed=[True, False, False]))})
+
+
+def test_the_capillary_block_quotes_St_s_and_counts_changed_cells():
+    text = blocks(CHECK, SCAN, capillary=CAPILLARY)["capillary-findings"]
+    assert "| 4 | 4.6800 (+38.9 %) | 4.2800 (+34.2 %) |" in text and "| inf, (5.11) | 3.3700 | 3.1900 |" in text
+    assert "figure 8: grid cells that change outcome against Ca = inf: 1 of 2 at Ca = 4." in text
 
 
 LAMMPS = pd.DataFrame(dict(panel=["map", "map", "map", "pair", "pair", "pair"], scene=["fig14"] * 3 + [None] * 3,

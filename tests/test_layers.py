@@ -15,8 +15,8 @@ LAYERS = [
     ("API", {"runner", "outcome", "batch", "rk2", "scipy_stepper", "sequential", "soft", "models", "lammps"}),
     ("sweeps", {"sweep"}),
     ("tables", {"scenes", "config_check", "figures", "closed_tables", "check", "checktable", "precision", "compare", "dem_table", "scores",
-                "chains"}),
-    ("plots", {"plotting", "plot_chains", "plot_lammps"}),
+                "chains", "capillary"}),
+    ("plots", {"plotting", "plot_chains", "plot_lammps", "plot_capillary"}),
     ("outputs", {"build", "docblocks", "render", "notebook_reads", "cli", "__main__"}),
 ]
 LEVEL = {m: i for i, (_, mods) in enumerate(LAYERS) for m in mods}

@@ -42,7 +42,7 @@ def _html(nb):
 
 
 def test_a_figure_table_reruns_only_the_notebooks_that_read_it():
-    """On the DAG of all nine notebooks, the jobs downstream of fig05 (deleting figures/fig05.csv
+    """On the DAG of all ten notebooks, the jobs downstream of fig05 (deleting figures/fig05.csv
     reruns exactly these) are the notebook that draws figure 5 and nothing else."""
     dot = _snakemake("--dag", "dot", *map(_html, NOTEBOOKS))
     label = dict(re.findall(r'^\s*(\d+)\[label = "([^"]+)"', dot, re.M))
@@ -84,5 +84,5 @@ def test_the_docs_name_exactly_the_notebooks_that_draw_measured_wall_times():
                         ("docs/workflow.md", "notebooks draw measured wall times")):
         named = re.findall(r"`(\d\d_\w+)`", _sentence((ROOT / doc).read_text(), phrase))
         assert sorted(named) == drawing, doc
-    assert len(NOTEBOOKS) - len(drawing) == 7
-    assert "the other seven are byte-identical" in " ".join((ROOT / "docs/workflow.md").read_text().split())
+    assert len(NOTEBOOKS) - len(drawing) == 8
+    assert "the other eight are byte-identical" in " ".join((ROOT / "docs/workflow.md").read_text().split())

@@ -21,7 +21,7 @@ def _defined(path):
 
 
 def test_there_is_a_notebook_per_part_of_the_paper_and_each_is_configured():
-    assert len(NOTEBOOKS) == 9                  # eight parts of the paper, and the chains
+    assert len(NOTEBOOKS) == 10                 # eight parts of the paper, the chains, the capillary bridges
     parts = yaml.safe_load((ROOT / "config/config.yaml").read_text())["notebooks"]["parts"]
     assert sorted(parts) == [p.stem for p in NOTEBOOKS]
     assert all(parts[p.stem]["figures"] >= 1 for p in NOTEBOOKS)
@@ -31,7 +31,7 @@ def test_there_is_a_notebook_per_part_of_the_paper_and_each_is_configured():
 def test_notebook_draws_with_the_package_and_sets_no_backend(nb):
     text = nb.read_text()
     assert "matplotlib.use" not in text and "pyplot" not in text
-    assert "stokescradle.plotting" in text or "stokescradle.plot_chains" in text
+    assert any(f"stokescradle.{m}" in text for m in ("plotting", "plot_chains", "plot_capillary"))
 
 
 @pytest.mark.parametrize("nb", NOTEBOOKS, ids=lambda p: p.stem)

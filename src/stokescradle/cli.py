@@ -1,10 +1,10 @@
 """Command line: ``python -m stokescradle simulate ...`` prints an outcome (JSON with --json).
 
-Dimensionless:  simulate --St 8 --h-min 0.05 --e-dry 1 [--hf23 2 --d23 1 --h23-0 ... --Pg ...]
+Dimensionless:  simulate --St 8 --h-min 0.05 --e-dry 1 [--hf23 2 --d23 1 --h23-0 ... --Pg ... --Ca 4]
 SI units:       simulate --radius 0.0127 --mass 0.0656 --viscosity 5.1 --h12-0 180e-6 --v1-0 0.1
                          --p-gt 21e6 --e-dry 0.99
 A preset:       simulate --preset fig17-chrome --St 3   (presets: stokescradle.PRESETS)
-For DEM codes:  table --h-min 0.05 --e-dry 0.9 --out wet_restitution.csv
+For DEM codes:  table --h-min 0.05 --e-dry 0.9 [--Ca 4] --out wet_restitution.csv
 LAMMPS plugin:  lammps build [--force]   (prints the path of pair_style wet/davis's library)
 LAMMPS input:   lammps deck --St 8 --h-min 0.05 --e-dry 0.9 [--N 5 --radii 1,0.5,... --law stock] --out in.wet
 SI output:      simulate --preset fig17-chrome --St 3 --si   (times in s, velocities in m/s, the regime)
@@ -37,6 +37,8 @@ _DIMLESS = {
     "hf23": "combined 2-3 film / h12_0 (> 0, default 1)",
     "d23": "2-3 air gap / h12_0 (>= 0, default 0: the 2-3 films touch)",
     "h23_0": "initial 2-3 gap / h12_0 (default d23 + hf23)",
+    "Ca": "modified capillary number 3 mu a v1_0 / (sigma h12_0) (§2, §6.1): each pair's bridge pulls with 1/Ca "
+          "while its films overlap (> 0, default inf: no bridge, the paper)",
 }
 _SI = {
     "radius": "sphere radius, m", "mass": "sphere mass, kg", "density": "sphere density, kg/m^3",
@@ -98,6 +100,8 @@ def _parser():
     t.add_argument("--St-min", dest="St_min", type=float, default=0.5, help="smallest St (> 0, default 0.5)")
     t.add_argument("--St-max", dest="St_max", type=float, default=50.0, help="largest St (default 50)")
     t.add_argument("--n", type=int, default=100, help="number of St, geometrically spaced (default 100)")
+    t.add_argument("--Ca", type=float, default=math.inf, help="capillary number of the bridges (§6.1, > 0; default "
+                   "inf: none, the paper): e_wet and St_s then by the exact model with the bridge")
     t.add_argument("--out", required=True, help="the CSV file to write")
     lm = sub.add_parser("lammps", help="the LAMMPS plugin (pair_style wet/davis)",
                         description="Build the plugin against the installed LAMMPS wheel (needs a C++ "
@@ -160,10 +164,10 @@ def _table(a) -> int:
     from .dem_table import fit_lines, fits, table, to_csv
     from .io import write_text
 
-    fitted = fits(a.h_min, a.e_dry, a.St_min, a.St_max, a.n)     # first: its checks are quick
-    df = table(a.h_min, a.e_dry, a.hf23, a.St_min, a.St_max, a.n)
-    write_text(to_csv(df, a.h_min, a.e_dry, a.hf23, fitted), a.out)
-    print("\n".join([f"{a.out}: {len(df)} rows, St {a.St_min:g} to {a.St_max:g}"] + fit_lines(fitted)))
+    fitted = fits(a.h_min, a.e_dry, a.St_min, a.St_max, a.n, a.Ca)     # first: its checks are quick
+    df = table(a.h_min, a.e_dry, a.hf23, a.St_min, a.St_max, a.n, a.Ca)
+    write_text(to_csv(df, a.h_min, a.e_dry, a.hf23, fitted, a.Ca), a.out)
+    print("\n".join([f"{a.out}: {len(df)} rows, St {a.St_min:g} to {a.St_max:g}"] + fit_lines(fitted, a.Ca)))
     return 0
 
 
@@ -246,7 +250,7 @@ def _simulate(a) -> int:
         print(f"warning: {text}", file=sys.stderr)
     c = r.params
     out = dict(r.summary(), St=c.St, h_min=c.h_min, Pg=c.Pg, c_e=c.c_e, e_dry=c.e_dry,
-               hf23=c.hf23, d23=c.d23, h23_0=c.h23_0, doublet=c.doublet)
+               hf23=c.hf23, d23=c.d23, h23_0=c.h23_0, doublet=c.doublet, Ca=c.Ca)
     if a.arrays:
         out.update(t=r.t.tolist(), h12=r.h12.tolist(), h23=r.h23.tolist(), v12=r.v12.tolist(),
                    v23=r.v23.tolist())
@@ -264,8 +268,8 @@ def _text(r, si, regime) -> list:
     """The text output: the outcome in words, the groups given, e and contacts; with ``si`` the SI
     times and speeds and the regime report."""
     c = r.params
-    given = ", ".join(f"{k} = {getattr(c, k):.6g}" for k in ("St", "h_min", "Pg", "c_e", "e_dry")
-                      if getattr(c, k) is not None)
+    given = ", ".join(f"{k} = {getattr(c, k):.6g}" for k in ("St", "h_min", "Pg", "c_e", "e_dry", "Ca")
+                      if getattr(c, k) is not None and not (k == "Ca" and math.isinf(c.Ca)))
     lines = [r.words(), f"{given}; e12 = {r.e12:.10g}, e23 = {r.e23:.10g}, e12_s = {r.e12_s:.10g}, "
                         f"contacts = {r.n_contacts}"]
     if si is not None:

@@ -109,10 +109,21 @@ def lammps_gas(cfg):
     _named("lammps_gas.gas", gas.Gas, **cfg["gas"])
 
 
+def _capillary(cfg, figures, solver):
+    """The capillary maps: their figure's scene at each Ca, at every point of its grid."""
+    for name in ("map", "fig14"):
+        f = figures[cfg[name]["figure"]]
+        for i, Ca in enumerate(cfg[name]["Ca"]):
+            collisions(f"capillary.{name}.Ca[{i}] on figures.{cfg[name]['figure']}.scene", dict(f["scene"], Ca=Ca),
+                       solver, grid(f["St"]), f["y"]["name"], grid(f["y"]), f"figures.{cfg[name]['figure']}.y")
+
+
 def check_scenes(config):
-    """Every scene of a schema-valid config (figures, the LAMMPS study) as the package's Collision."""
+    """Every scene of a schema-valid config (figures, the capillary maps, the LAMMPS study) as the
+    package's Collision."""
     solver = config["solver"]
     for name, f in config["figures"].items():
         _figure(name, f, solver)
+    _capillary(config["capillary"], config["figures"], solver)
     _lammps(config["lammps"], config["figures"], solver)
     lammps_gas(config["lammps_gas"])

@@ -39,10 +39,10 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import least_squares
 
-from . import __version__
+from . import __version__, capillary
 from . import pairwise as pw
 from .batch import simulate_many
-from .validate import check, count, entries, finite, finite_vector, positive
+from .validate import check, count, entries, finite, finite_vector, number, positive
 
 
 #: Yade's floor on the effective restitution (ViscoelasticPM.cpp): its e where (5.11) gives 0
@@ -83,7 +83,17 @@ def _grid(h_min, e_dry, St_min, St_max, n):
     return h_min, e_dry, np.geomspace(St_min, St_max, n)
 
 
-def header(h_min, e_dry, hf23, fitted):
+def _wet_lines(Ca, St_s):
+    """The header's lines on e_wet: (5.11) at Ca = inf, the bridged pair's exact model otherwise."""
+    if math.isinf(Ca):
+        return ["# e_wet: the isolated pair, Eq. (5.11): e_dry (1 - St_s / St) above St_s = St_c (1 + e_dry) / e_dry, else 0"]
+    return [f"# Ca = {Ca:g} (3 mu a v / (sigma h12_0), §6.1): each pair's capillary bridge pulls with 1/Ca "
+            "while its films overlap",
+            f"# e_wet: the isolated pair with its bridge, exact model (no closed form), 0 below St_s = {St_s:.10g} "
+            "(bisected)"]
+
+
+def header(h_min, e_dry, hf23, fitted, Ca=math.inf, St_s=None):
     """The comment lines that open the table: definitions, conversions, parameters, DEM fits, version."""
     return "\n".join([
         f"# stokescradle {__version__}: wet restitution of equal spheres (Davis 2019, J. Fluid Mech.)",
@@ -91,13 +101,13 @@ def header(h_min, e_dry, hf23, fitted):
         "#   v the impact speed, mu the liquid viscosity. For spheres of density rho, diameter d:",
         "#   St = (2/9) rho v d / mu = 2 * St_d with St_d = rho v d / (9 mu); St = (2/9) Re_p, Re_p = rho v d / mu.",
         f"# h_min = {h_min:g} (contact gap / combined film h12_0), e_dry = {e_dry:g}, hf23 = {hf23:g} (2-3 film / h12_0)",
-        "# e_wet: the isolated pair, Eq. (5.11): e_dry (1 - St_s / St) above St_s = St_c (1 + e_dry) / e_dry, else 0",
+    ] + _wet_lines(Ca, St_s) + [
         "# outcome, e12, e23: the simultaneous three-sphere collision (2-3 films touching at t = 0), exact model;",
         "#   FA full agglomeration, NC Newton's cradle, RNC reverse cradle, FS full separation",
-    ] + ["# " + line for line in fit_lines(fitted)]) + "\n"
+    ] + ["# " + line for line in fit_lines(fitted, Ca)]) + "\n"
 
 
-def fit_lines(fitted):
+def fit_lines(fitted, Ca=math.inf):
     """What a DEM user types for LIGGGHTS and Yade, and how far each form is from (5.11) on the grid."""
     lig, yade = fitted["LIGGGHTS"], fitted["Yade"]
     return [
@@ -111,7 +121,8 @@ def fit_lines(fitted):
         f"  en = {yade.en:.10g}, ln(roughnessScale / R) = {yade.log_roughness:.10g}, "
         f"roughnessScale / R = {yade.roughness_over_R:.10g}, R = d / 2",
         f"  largest |e - e_wet| = {yade.max_error:.4g} at St = {yade.St_at_max:.6g} "
-        "(exactly (5.11) above St_s; Yade's floor 1e-3 where e_wet = 0)",
+        + ("(exactly (5.11) above St_s; Yade's floor 1e-3 where e_wet = 0)" if math.isinf(Ca) else
+           "(its threshold St_s(Ca); the bridged e_wet is not of its form)"),
     ]
 
 
@@ -144,14 +155,30 @@ def _worst(e, target, St):
     return float(err[i]), float(St[i])
 
 
-def fits(h_min, e_dry, St_min=0.5, St_max=50.0, n=100):
-    """The LIGGGHTS and Yade closed forms against e_wet (5.11) on the table's St grid:
-    {"LIGGGHTS": LiggghtsFit, "Yade": YadeFit}, each with its largest error on the grid and where."""
+def _capillary_number(Ca):
+    """Ca validated as simulate() validates it (inf: no bridge)."""
+    Ca = number("Ca", Ca)
+    check("Ca", Ca, Ca > 0, "> 0 (inf: no capillary force)")
+    return Ca
+
+
+def wet(h_min, e_dry, St, Ca=math.inf):
+    """(St_s, e_wet at each St) of the isolated pair: (5.9), (5.11) at Ca = inf; with bridges, St_s
+    bisected and e_wet simulated by the exact model (:mod:`stokescradle.capillary`)."""
+    if math.isinf(Ca):
+        return float(pw.St_s(h_min, e_dry)), pw.e12(St, h_min, e_dry)
+    return capillary.St_s(h_min, e_dry, Ca), capillary.e_pair(St, h_min, e_dry, Ca)
+
+
+def fits(h_min, e_dry, St_min=0.5, St_max=50.0, n=100, Ca=math.inf):
+    """The LIGGGHTS and Yade closed forms against e_wet (:func:`wet`: (5.11) at Ca = inf) on the
+    table's St grid: {"LIGGGHTS": LiggghtsFit, "Yade": YadeFit}, each with its largest error on the
+    grid and where."""
     h_min, e_dry, St = _grid(h_min, e_dry, St_min, St_max, n)
-    St_s = float(pw.St_s(h_min, e_dry))
+    Ca = _capillary_number(Ca)
+    St_s, target = wet(h_min, e_dry, St, Ca)
     above = int(np.sum(St > St_s))
     check("St_max", St_max, above >= 2, f"such that two St of the grid exceed St_s = {St_s:.6g} (now {above})")
-    target = pw.e12(St, h_min, e_dry)
     # The whole grid is fitted, the agglomerating St below St_s too: a DEM run meets them, and the
     # LIGGGHTS form, never 0, gives a rebound there.
     e_max, St_c = fit_liggghts(St, target)
@@ -161,15 +188,19 @@ def fits(h_min, e_dry, St_min=0.5, St_max=50.0, n=100):
             "Yade": YadeFit(e_dry, ln_r, math.exp(ln_r), *_worst(yade, target, St))}
 
 
-def table(h_min, e_dry, hf23=1.0, St_min=0.5, St_max=50.0, n=100):
-    """The table's rows, St geometrically spaced from St_min to St_max."""
+def table(h_min, e_dry, hf23=1.0, St_min=0.5, St_max=50.0, n=100, Ca=math.inf):
+    """The table's rows, St geometrically spaced from St_min to St_max; ``Ca`` the capillary
+    number of every pair's bridge (inf: none, the paper)."""
     h_min, e_dry, St = _grid(h_min, e_dry, St_min, St_max, n)
-    hf23 = positive("hf23", hf23)
-    three = simulate_many(St=St, h_min=h_min, e_dry=e_dry, hf23=hf23, d23=0.0)
-    return pd.DataFrame(dict(St=St, St_s=float(pw.St_s(h_min, e_dry)), e_wet=pw.e12(St, h_min, e_dry),
-                             outcome=three["outcome"], e12=three["e12"], e23=three["e23"]))
+    hf23, Ca = positive("hf23", hf23), _capillary_number(Ca)
+    three = simulate_many(St=St, h_min=h_min, e_dry=e_dry, hf23=hf23, d23=0.0, Ca=Ca)
+    St_s, e_wet = wet(h_min, e_dry, St, Ca)
+    return pd.DataFrame(dict(St=St, St_s=St_s, e_wet=e_wet, outcome=three["outcome"], e12=three["e12"],
+                             e23=three["e23"]))
 
 
-def to_csv(df, h_min, e_dry, hf23, fitted):
+def to_csv(df, h_min, e_dry, hf23, fitted, Ca=math.inf):
     """The table as CSV text, its header (with the DEM fits of `fits`) first."""
-    return header(h_min, e_dry, hf23, fitted) + df.to_csv(index=False, float_format="%.10g", lineterminator="\n")
+    St_s = float(df["St_s"].iloc[0]) if len(df) else None
+    return header(h_min, e_dry, hf23, fitted, Ca, St_s) + df.to_csv(index=False, float_format="%.10g",
+                                                                   lineterminator="\n")

@@ -87,15 +87,38 @@ def _lammps(lm):
     return "\n".join(lines) + "\n"
 
 
-def blocks(check, scan, models=None, lammps=None):
+def _capillary(curve, maps):
+    """St_s at the quoted capillary numbers (figures/capillary_St_s.csv) and, per map figure's
+    table, the grid cells that change against Ca = inf (figures/capillary_map.csv, ...)."""
+    q = curve[curve["quoted"].astype(str) == "True"]
+    e_dry = sorted(q["e_dry"].unique())
+    lines = ["| Ca | " + " | ".join(f"St_s, e_dry = {e:g}" for e in e_dry) + " |", "|---" * (len(e_dry) + 1) + "|"]
+    for Ca, d in q.groupby("Ca"):
+        by = dict(zip(d["e_dry"], d["St_s"]))
+        lines.append(f"| {Ca:g} | " + " | ".join(f"{by[e]:.4f} ({100 * (by[e] / p - 1):+.1f} %)" for e, p in
+                                                  zip(e_dry, d["St_s_paper"])) + " |")
+    paper = curve.drop_duplicates("e_dry").set_index("e_dry")["St_s_paper"]
+    lines.append("| inf, (5.11) | " + " | ".join(f"{paper[e]:.4f}" for e in e_dry) + " |")
+    lines.append("")
+    for name, df in maps.items():
+        cells = df[df["kind"] == "cell"]
+        moved = [f"{int((g['changed'].astype(str) == 'True').sum())} of {len(g)} at Ca = {Ca:g}"
+                 for Ca, g in cells.groupby("Ca") if Ca != float("inf")]
+        lines.append(f"{figure_name(name)}: grid cells that change outcome against Ca = inf: {', '.join(moved)}.")
+    return "\n".join(lines) + "\n"
+
+
+def blocks(check, scan, models=None, lammps=None, capillary=None):
     """Every generated block, by name, from the paper check, the paper-method scan and (if given)
-    the pairwise-models and LAMMPS tables."""
+    the pairwise-models and LAMMPS tables, and the capillary tables ``(St_s curve, {figure: map})``."""
     out = {"check-summary": _summary(check), "check-disputed": _disputed(check),
            "check-table": to_markdown(check), "paper-method-scan": _scan(scan)}
     if models is not None:
         out["dem-findings"] = _models(models)
     if lammps is not None:
         out["lammps-findings"] = _lammps(lammps)
+    if capillary is not None:
+        out["capillary-findings"] = _capillary(*capillary)
     return out
 
 

@@ -168,17 +168,26 @@ def _ccw_path(xs, ys):
     return Path(np.vstack([v, v[:1]]), closed=True)
 
 
-def _boundaries(ax, lines, runs, color, lw=1.0, ticks=True):
+def _boundaries(ax, lines, runs, color, lw=1.0, ticks=True, ls="-"):
     """The bisected boundaries of a map: joined from line to line while the sequence is kept,
     and (``ticks``) marked on every line."""
     for run in runs:
         if len(run) > 1:
             ys = [yv for yv, _ in run]
             for k in range(1, len(run[0][1])):
-                ax.plot([g["St_lo"].iloc[k] for _, g in run], ys, color=color, lw=lw)
+                ax.plot([g["St_lo"].iloc[k] for _, g in run], ys, color=color, lw=lw, ls=ls)
     if ticks:
         for yv, g in lines:
             ax.plot(g["St_lo"].iloc[1:], np.full(len(g) - 1, yv), "|", color=color, ms=5)
+
+
+def map_boundaries(ax, df, y, color="k", lw=1.0, ls="-", label=None):
+    """The bisected boundaries alone of a map figure's table ``df`` (other parameter ``y``), joined
+    from line to line: to overlay one map's boundaries on another; ``label`` names them once."""
+    lines = [(yv, g.sort_values("St_lo")) for yv, g in df.groupby(y)]
+    _boundaries(ax, lines, _runs(lines), color, lw=lw, ticks=False, ls=ls)
+    if label:
+        ax.plot([], [], color=color, lw=lw, ls=ls, label=label)
 
 
 def map_regions(ax, df, y, boundary="#d95f02", ticks=True):

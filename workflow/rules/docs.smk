@@ -12,6 +12,11 @@ rule docs_check:
         scan="figures/paper_method_scan.csv",
         models="figures/pairwise_models.csv",
         lammps="figures/lammps.csv",
+        capillary=[
+            "figures/capillary_St_s.csv",
+            "figures/capillary_map.csv",
+            "figures/capillary_fig14.csv",
+        ],
         docs=DOCS,
     output:
         "figures/logs/docs_check.txt",
@@ -32,6 +37,11 @@ rule update_docs:
         scan="figures/paper_method_scan.csv",
         models="figures/pairwise_models.csv",
         lammps="figures/lammps.csv",
+        capillary=[
+            "figures/capillary_St_s.csv",
+            "figures/capillary_map.csv",
+            "figures/capillary_fig14.csv",
+        ],
         docs=DOCS,
     output:
         touch("figures/logs/docs_updated.txt"),

@@ -5,7 +5,7 @@ description: >
   naming the key instead of silently turning a feature off.
 type: object
 additionalProperties: false
-required: [solver, paper_method, paper_check, paper_method_scan, notebooks, methods, figures, pairwise_models, chains, lammps, lammps_gas]
+required: [solver, paper_method, paper_check, paper_method_scan, notebooks, methods, figures, pairwise_models, chains, capillary, lammps, lammps_gas]
 definitions:
   range:
     type: object
@@ -46,6 +46,14 @@ definitions:
     additionalProperties: false
     required: [caption]
     properties:
+      caption: {$ref: "#/definitions/caption"}
+  capillary_map:
+    type: object
+    additionalProperties: false
+    required: [figure, Ca, caption]
+    properties:
+      figure: {enum: [fig08, fig14, fig15]}
+      Ca: {type: array, minItems: 1, uniqueItems: true, items: {type: number, exclusiveMinimum: 0}}
       caption: {$ref: "#/definitions/caption"}
   # one schema per kind of figure: exactly the keys that kind reads
   gaptime:
@@ -231,6 +239,27 @@ properties:
           e_dry: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0, maximum: 1}}
           h_min: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
           caption: {$ref: "#/definitions/caption"}
+  capillary:
+    type: object
+    additionalProperties: false
+    required: [St_s, map, fig14]
+    properties:
+      St_s:
+        type: object
+        additionalProperties: false
+        required: [Ca, quote, h_min, e_dry, xtol, caption]
+        properties:
+          Ca: {$ref: "#/definitions/range"}
+          quote: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}}
+          h_min: {$ref: "#/definitions/h_min"}
+          e_dry: {$ref: "#/definitions/e_dry_list"}
+          xtol: {type: number, minimum: 1.0e-12, maximum: 0.1}
+          caption: {$ref: "#/definitions/caption"}
+      map: {$ref: "#/definitions/capillary_map"}
+      fig14:
+        allOf:
+          - {$ref: "#/definitions/capillary_map"}
+          - {properties: {Ca: {maxItems: 1}}}
   figures:
     type: object
     propertyNames: {pattern: "^fig(0[3-9]|1[0-8])$"}

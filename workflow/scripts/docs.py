@@ -7,8 +7,9 @@ from stokescradle.io import logged, write_text
 
 sm = snakemake  # noqa: F821
 with logged(sm.log[0]) as log:
+    curve, *maps = (pd.read_csv(p) for p in sm.input.capillary)
     generated = blocks(pd.read_csv(sm.input.check), pd.read_csv(sm.input.scan), pd.read_csv(sm.input.models),
-                       pd.read_csv(sm.input.lammps))
+                       pd.read_csv(sm.input.lammps), (curve, {"fig08": maps[0], "fig14": maps[1]}))
     found = []
     for path in sm.input.docs:
         with open(path) as fh:
