@@ -39,12 +39,13 @@ def _shoot(St, h_min, e_dry, Ca):
 
 @pytest.mark.parametrize("e_dry, Ca", [(1.0, 4.0), (0.9, 1.0), (1.0, 1e8)])
 def test_St_s_is_the_root_of_an_independent_shooting(e_dry, Ca):
-    """Bisected on the package's certified outcomes, against brentq on scipy's trajectories.  The
-    package's runs (rtol 1e-10) put St_s above the true root by 3.9e-7 (Ca = 4) and 2.8e-6
-    (Ca = 1, e_dry = 0.9), relative, not monotonically in rtol: a step that crosses the film edge
-    and turns back inside it sees no crossing (reported to the core; at Ca = 1e8, 2e-10)."""
+    """Bisected on the package's certified outcomes, against brentq on scipy's trajectories: to
+    1e-10 (measured 9e-12 at most).  At St_s the rebounding pair peaks just past its film edge and
+    falls back within one sampling interval of a step; before the events tested such a turning
+    point (stokescradle.integrate.events), the crossing was missed and St_s came out 3.9e-7
+    (Ca = 4) and 2.8e-6 (Ca = 1, e_dry = 0.9) too high."""
     ref = brentq(lambda s: _shoot(s, 0.05, e_dry, Ca), 3.0, 8.0, xtol=1e-13, rtol=1e-14)
-    assert capillary.St_s(0.05, e_dry, Ca) == pytest.approx(ref, rel=5e-6)
+    assert capillary.St_s(0.05, e_dry, Ca, xtol=1e-11) == pytest.approx(ref, rel=1e-10)
 
 
 def test_St_s_approaches_the_paper_as_Ca_to_the_minus_three_fifths():

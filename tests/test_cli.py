@@ -42,6 +42,23 @@ def test_si_prints_seconds_and_metres_per_second_for_si_input(capsys):
     assert "first contact: 12 at " in out and " m/s; end at " in out and "regime: t_h/t_s = not checked (no E, nu)" in out
 
 
+def test_bridges_with_si_input_run_at_the_sets_Ca(capsys):
+    """--bridges with --sigma (and --theta) gives simulate() at Physical.Ca; refused without sigma and
+    for dimensionless input (which takes --Ca)."""
+    code, out, _ = _main(capsys, "simulate", *CHROME, "--sigma", "0.03", "--theta", "30", "--St", "8", "--bridges",
+                         "--json")
+    d = json.loads(out)
+    v = 8.0 * 6 * math.pi * 5.1 * 0.00635 ** 2 / 0.0328
+    Ca = 3 * 5.1 * 0.00635 * v / (0.03 * math.cos(math.radians(30)) * 180e-6)
+    ref = simulate(8.0, h_min=0.05, Ca=Ca)
+    assert code == 0 and d["Ca"] == pytest.approx(Ca, rel=1e-12) and d["e23"] == pytest.approx(ref.e23, rel=1e-9)
+    assert d["e23"] < simulate(8.0, h_min=0.05).e23
+    code, _, err = _main(capsys, "simulate", *CHROME, "--St", "8", "--bridges")
+    assert code == 2 and err == ["error: sigma: capillary=True needs the surface tension sigma (N/m)"]
+    code, _, err = _main(capsys, "simulate", "--St", "8", "--h-min", "0.05", "--bridges")
+    assert code == 2 and err[0].startswith("error: --bridges: for SI input")
+
+
 def test_a_failed_assumption_is_a_warning_line_on_stderr(capsys):
     code, out, err = _main(capsys, "simulate", "--preset", "fig17-chrome", "--St", "3")
     assert code == 0 and out.startswith("RNC (reverse Newton's cradle")

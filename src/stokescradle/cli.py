@@ -46,6 +46,7 @@ _SI = {
     "v1_0": "impact speed of sphere 1, m/s", "E": "Young's modulus, Pa", "nu": "Poisson ratio",
     "p_gt": "glass-transition pressure, Pa", "h_b": "roughness height, m",
     "sigma": "surface tension, N/m (optional: then Ca is checked, §6.1)",
+    "theta": "contact angle, degrees, in [0, 90) (default 0; the bridge pulls with 2 pi a* sigma cos theta)",
 }
 _SI_GAPS = {"si_hf23": "combined 2-3 film, m", "si_h23_0": "initial 2-3 gap, m", "si_d23": "2-3 air gap, m"}
 
@@ -71,6 +72,8 @@ def _parser():
         si.add_argument(_opt(k), dest=k, type=float, metavar="M", help=h)
     s.add_argument("--preset", choices=sorted(PRESETS), help="an experiment of §6.4 (SI data of Donahue et al. 2010b)")
     s.add_argument("--doublet", action="store_true", help="the 2-3 pair starts as a glued doublet (§6.4)")
+    s.add_argument("--bridges", action="store_true", help="SI input: include the capillary bridges at the "
+                   "set's Ca (needs --sigma; dimensionless input takes --Ca)")
     s.add_argument("--rebound", choices=("single", "largest"), default=None,
                    help="with several criteria: 'largest' contact gap applies (default: the one given)")
     num = s.add_argument_group("numerics")
@@ -226,8 +229,10 @@ def _physical(a):
 
 def _keywords(a, phys) -> dict:
     """The collision's keywords of :func:`stokescradle.simulate`."""
+    if a.bridges and phys is None:
+        raise ValueError("--bridges: for SI input (with --sigma); dimensionless input takes --Ca")
     if phys is not None:
-        kw = asdict(phys.collision())
+        kw = asdict(phys.collision(capillary=a.bridges))
         return dict(kw, rebound=a.rebound) if a.rebound else kw
     kw = {k: getattr(a, k) for k in _DIMLESS if getattr(a, k) is not None}
     if "St" not in kw:

@@ -111,8 +111,8 @@ def report(ph) -> Regime:
     failures = []
     if Ca is not None and Ca < CA_MIN:
         failures.append(f"Ca = {Ca:.3g} < {CA_MIN:g}: capillary forces are not negligible against the viscous "
-                        "ones, which the paper's model assumes (§6.1; collision(capillary=True) includes the "
-                        "bridges)")
+                        "ones, which the paper's model assumes (§6.1; the bridges: Physical.collision(capillary=True), "
+                        "--bridges)")
     for k, x in h_over_a.items():
         if x > THIN_MAX:
             failures.append(f"{k}/a = {x:.3g} > {THIN_MAX:g}: the film is not thin against the reduced radius "

@@ -98,13 +98,14 @@ Markdown(f"{n} of {total} grid cells change outcome at Ca = 4. At the largest ga
 # Water in air, $\mu$ = 0.01 g/(cm s), $\sigma$ = 73 g/s², films with $h/a$ = 0.01 and an
 # impact speed of 100 cm/s. In SI units: two glass spheres of radius 2 mm (reduced radius
 # $a$ = 1 mm), a combined film of 10 µm, roughness 0.5 µm, 1 m/s. `Physical` with `sigma` gives its
-# capillary number through its regime report:
+# capillary number (also in its regime report), and `collision(capillary=True)` the collision with
+# its bridges:
 
 # %%
 water = Physical(radius=2e-3, density=2500.0, viscosity=1e-3, h12_0=1e-5, h_b=5e-7, v1_0=1.0, sigma=0.073)
 regime = water.regime(warn=False)
-hit = asdict(water.collision())          # Ca = inf: Physical gives the paper's groups; the bridge is added here
-wet, dry = simulate(**dict(hit, Ca=regime.Ca)), simulate(**hit)
+wet = simulate(**asdict(water.collision(capillary=True)))
+dry = simulate(**asdict(water.collision()))
 Markdown(f"Ca = {regime.Ca:.3f} (§6.1: about 4), h/a = {regime.h_over_a['h12_0']:g}, St = {regime.St:.1f}; the "
          f"regime report flags Ca below {10:g} ({len(regime.failures)} warnings in all). At this St the impact is far "
          f"above $St_s$: with the bridge the three-sphere collision ends {wet.outcome}, e23 = {wet.e23:.6f}, without "
@@ -116,7 +117,7 @@ Markdown(f"Ca = {regime.Ca:.3f} (§6.1: about 4), h/a = {regime.h_over_a['h12_0'
 # meets $St_s$ at its own capillary number, and there the bridge is not a correction:
 
 # %%
-St_per_v, Ca_per_v = water.St / water.v1_0, regime.Ca / water.v1_0
+St_per_v, Ca_per_v = water.St / water.v1_0, water.Ca / water.v1_0
 v_s = brentq(lambda v: St_per_v * v - capillary.St_s(0.05, 1.0, Ca_per_v * v, xtol=1e-8), 1e-4, 1.0, xtol=1e-10)
 v_paper = float(pw.St_s(0.05, 1.0)) / St_per_v
 Markdown(f"The pair separates above v = {100 * v_s:.3f} cm/s, where St = {St_per_v * v_s:.3f} and Ca = "
