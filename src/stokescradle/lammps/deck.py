@@ -5,14 +5,17 @@ A deck is the recipe a DEM user takes home: ``lmp -in in.wet`` runs it and print
 :mod:`stokescradle.lammps.driver` reads.  Two laws:
 
 * ``"paper"``: ``pair_style wet/davis``, this package's plugin: the film force (2.2) with its taper
-  while h_min < h < hf, and at h_min a linear spring-dashpot whose restitution is e_dry;
+  while h_min < h < hf, and at h_min a linear spring-dashpot whose restitution is e_dry; with a
+  finite ``Ca`` per pair also its capillary bridge while the films overlap (``sigma``, from Ca by
+  :func:`.bridges.pulls`);
 * ``"stock"``: what LAMMPS ships, set up as a DEM user would: ``pair_style hybrid/overlay
   granular lubricate``; a ``granular hooke`` contact at touching (h = 0) with ``damping
   coeff_restitution`` e_dry, and ``lubricate``'s squeeze term 6 pi mu a*^2 v / h only
   (flaglog 0, flagfld 0: no one-body drag) between its cutinner and cutoff, the gap held at
   ``h_in`` below cutinner (the force there is 6 pi mu a*^2 v / h_in) and no force beyond the film
   hf.  Its ``h_in`` is h_min as a user would set it, any fraction of the film, or per pair the
-  one that matches (5.11) (:func:`calibrated_inner`).  ``lubricate`` needs one radius for all spheres.
+  one that matches (5.11) (:func:`calibrated_inner`).  ``lubricate`` needs one radius for all spheres,
+  and LAMMPS ships no capillary force to go with it: the stock law takes no finite Ca.
 
 Units are LAMMPS's ``lj`` on sphere 1: length R_1, mass M_1, speed V (the velocity unit of the
 chain's ``velocities``: the first pair's initial closing speed with the default ones), so time
@@ -22,13 +25,14 @@ force depends only on the gap, so the dimensionless result (St, the ratios, h_mi
 does not depend on it.  The contact's stiffness is set by the largest ``overlap`` (a fraction of
 h_min) at a reference speed v, the spread of the initial velocities (at least V), kn = m* (v /
 (overlap h_min))^2 (a light sphere struck by a heavy one can close faster, up to about twice v,
-and overlap more), and the step by ``steps_per_contact`` steps in the shortest dry contact
+and overlap more; a pair's bridge adds to v^2 the 2 F (hf - h_min) / m* it can give), and the step by ``steps_per_contact`` steps in the shortest dry contact
 t_c = pi / (omega_0 sqrt(1 - zeta^2)) (:func:`contact`).  A moving wall moves at its speed
 (``fix move linear``).
 
 The run stops (``fix halt``, checked every ``check_every`` steps) when every pair is settled:
-out of its film and opening, or in its film, off contact and at rest (|v_r| < v_rest V); or
-after ``max_steps`` (the driver then says ``undetermined``).  The compound prefix FS/ of the
+out of its film and opening, or in its film, off contact and at rest (|v_r| < v_rest V), and with
+capillary bridges also in a cluster its bridges hold for ever (:mod:`.bridges`); or after
+``max_steps`` (the driver then says ``undetermined``).  The compound prefix FS/ of the
 paper's labels (every pair out of its film at once after one had been in it) is sampled at the
 same steps.
 """
@@ -46,6 +50,7 @@ from ..params import Chain
 from ..result import pair_names
 from ..system.geometry import pairs
 from ..validate import check, choice, count, number
+from . import bridges
 
 LAWS = ("paper", "stock")
 
@@ -91,14 +96,17 @@ def calibrated_inner(h_min) -> float:
 
 def supported(chain, law, inner=None):
     """Refuse, by name, what the LAMMPS decks do not hold: glued pairs, the glass-transition and
-    EHD criteria (the contact gap is fixed per type pair), and for the stock law unequal radii
-    (``pair lubricate`` is monodisperse), so also a wall."""
+    EHD criteria (the contact gap is fixed per type pair), and for the stock law a capillary
+    bridge and unequal radii (``pair lubricate`` is monodisperse), so also a wall."""
     choice("law", law, LAWS)
     if chain.h_min is None or chain.Pg is not None or chain.c_e is not None:
         raise ValueError("Pg/c_e: only the roughness criterion h_min is supported in LAMMPS (the contact gap "
                          "is fixed per type pair)")
     if any(chain.glued):
         raise ValueError("glued: a glued pair is not supported in LAMMPS (it would need a bond)")
+    if law == "stock" and any(math.isfinite(x) for x in chain.Ca):
+        raise ValueError(f"Ca = {chain.Ca!r} is out of range: law='stock' has no capillary force (Ca must be inf; "
+                         "law='paper' takes a finite Ca)")
     if law == "stock" and len(set(chain.radii)) > 1:
         raise ValueError(f"radii = {chain.radii!r} is out of range: the stock law needs equal radii "
                          "(pair lubricate is monodisperse)")
@@ -140,8 +148,9 @@ def contact(m, h_min, e_dry, overlap, v_ref, steps_per_contact):
 
 def layout(chain, numerics: Numerics) -> dict:
     """The scene in LAMMPS units: per sphere radius, mass, x, u (a wall as the atom of
-    :data:`WALL`); per pair film hf, contact gap h_min, reduced mass, stiffness kn, e_dry; the
-    viscosity mu, the film unit and the step dt."""
+    :data:`WALL`); per pair film hf, contact gap h_min, reduced mass, stiffness kn, e_dry, the
+    bridge's surface tension sigma and pull (0: none); the viscosity mu, the film unit and the
+    step dt."""
     R, M = np.asarray(chain.radii, float), np.asarray(chain.masses, float)
     films, gaps = np.asarray(chain.films, float), np.asarray(chain.gaps, float)
     unit = 0.1 * R.min() / films.max()
@@ -149,14 +158,16 @@ def layout(chain, numerics: Numerics) -> dict:
     if chain.wall:
         R, M = R.copy(), M.copy()
         R[-1], M[-1] = WALL * R[:-1].max(), WALL ** 5 * M[:-1].max()
-    x = np.concatenate([[0.0], np.cumsum(R[:-1] + R[1:] + gaps * unit)])
     u = np.asarray(chain.velocities, float)
-    v_ref = max(1.0, float(u.max() - u.min()))
-    h_min = np.asarray(chain.h_min, float) * unit
+    h_min, hf = np.asarray(chain.h_min, float) * unit, films * unit
     e = np.asarray(chain.e_dry, float)
-    kn, dt = contact(g["m"], h_min, e, numerics.overlap, v_ref, numerics.steps_per_contact)
     mu = g["m"][0] / (6.0 * np.pi * g["a"][0] ** 2 * chain.St)
-    return dict(R=R, M=M, x=x, u=u, hf=films * unit, h_min=h_min, m=g["m"], kn=kn, e=e, mu=mu, unit=unit, dt=dt)
+    sigma, pull = bridges.pulls(chain, R, g["a"], mu, unit)
+    x = np.concatenate([[0.0], np.cumsum(R[:-1] + R[1:] + bridges.start_gaps(gaps, films, pull) * unit)])
+    v_ref = np.hypot(max(1.0, float(u.max() - u.min())), np.sqrt(2.0 * pull * (hf - h_min) / g["m"]))
+    kn, dt = contact(g["m"], h_min, e, numerics.overlap, v_ref, numerics.steps_per_contact)
+    return dict(R=R, M=M, x=x, u=u, hf=hf, h_min=h_min, m=g["m"], kn=kn, e=e, mu=mu, unit=unit, dt=dt,
+                sigma=sigma, pull=pull)
 
 
 def number_text(x) -> str:
@@ -190,7 +201,8 @@ def _header(chain, law, lay, numerics, inner) -> list:
         "kn, e_dry",
     ] + [f"#   sphere {i + 1}: R {_f(lay['R'][i])}  M {_f(lay['M'][i])}  u {_f(lay['u'][i])}" for i in range(chain.N)] \
       + [f"#   pair {p + 1}-{p + 2}: hf {_f(lay['hf'][p])}  h_min {_f(lay['h_min'][p])}  kn {_f(lay['kn'][p])}  "
-         f"e_dry {_f(lay['e'][p])}" for p in range(n)]
+         f"e_dry {_f(lay['e'][p])}" + (f"  bridge: Ca {_f(chain.Ca[p])}, sigma {_f(lay['sigma'][p])}, pull "
+                                       f"{_f(lay['pull'][p])}" if lay["pull"][p] > 0 else "") for p in range(n)]
 
 
 def _atoms(chain, lay) -> list:
@@ -212,17 +224,22 @@ def _atoms(chain, lay) -> list:
 
 
 #: what a pair style needs of a type pair: its types ("I J" or "* *"), film hf, contact gap
-#: h_min, stiffness kn, dry restitution e, sphere radius R and inner gap (the stock law's)
-TypePair = namedtuple("TypePair", "types hf h_min kn e R inner")
+#: h_min, stiffness kn, dry restitution e, sphere radius R, inner gap (the stock law's) and the
+#: bridge's surface tension sigma (the plugin's; 0: none)
+TypePair = namedtuple("TypePair", "types hf h_min kn e R inner sigma", defaults=(0.0,))
 
 
 def pair_lines(law, pairs, mu, plugin="wetdavisplugin.so") -> list:
     """The pair style of ``law`` and its coefficients for ``pairs`` (:class:`TypePair`, the first
     for "* *": a pair of types not listed keeps it), with viscosity ``mu``."""
     if law == "paper":
+        bridged = any(q.sigma > 0 for q in pairs)
         lines = [f"variable plugin index {plugin}   # the plugin's library (-var plugin <path> overrides it)",
-                 "plugin load ${plugin}", "pair_style wet/davis", "# pair_coeff I J hf h_min mu kn e_dry"]
-        return lines + [f"pair_coeff {q.types} {_f(q.hf)} {_f(q.h_min)} {_f(mu)} {_f(q.kn)} {_f(q.e)}" for q in pairs]
+                 "plugin load ${plugin}", "pair_style wet/davis",
+                 "# pair_coeff I J hf h_min mu kn e_dry" + (" [sigma S]: S = 3 mu a_12 / (Ca h12_0), the bridge "
+                                                            "2 pi a* S while h < hf" if bridged else "")]
+        return lines + [f"pair_coeff {q.types} {_f(q.hf)} {_f(q.h_min)} {_f(mu)} {_f(q.kn)} {_f(q.e)}"
+                        + (f" sigma {_f(q.sigma)}" if q.sigma > 0 else "") for q in pairs]
     cut = [(2 * q.R + q.inner * q.hf, 2 * q.R + q.hf) for q in pairs]
     lines = [f"pair_style hybrid/overlay granular lubricate {_f(mu)} 0 0 {_f(cut[0][0])} {_f(cut[0][1])} 1 0",
              "# granular: contact at touching, restitution e_dry; lubricate: cutinner = 2R + h_in, cutoff = 2R + hf"]
@@ -237,21 +254,32 @@ def _type_pairs(chain, lay, inner) -> list:
     (pairs that are not neighbours never come within a film)."""
     inner = np.full(chain.N - 1, np.nan) if inner is None else inner
     return [TypePair("* *" if p < 0 else f"{p + 1} {p + 2}", lay["hf"][q], lay["h_min"][q], lay["kn"][q],
-                     lay["e"][q], lay["R"][0], inner[q]) for p in range(-1, chain.N - 1) for q in [max(p, 0)]]
+                     lay["e"][q], lay["R"][0], inner[q], lay["sigma"][q]) for p in range(-1, chain.N - 1)
+            for q in [max(p, 0)]]
+
+
+def _rule(lay, numerics):
+    """The stopping rule of a chain with capillary bridges (:class:`.bridges.Rule`), None without."""
+    return bridges.Rule(lay, numerics, _f) if lay["pull"].any() else None
 
 
 def _stop(chain, lay, law, numerics) -> list:
-    """Per pair its gap h_p and closing speed vr_p, whether it is settled, and the run's end."""
+    """Per pair its gap h_p and closing speed vr_p, whether it is settled, and the run's end; with
+    bridges, the clusters' variables (:mod:`.bridges`)."""
     n, tol, every = chain.N - 1, _f(numerics.v_rest), numerics.check_every
+    rule = _rule(lay, numerics)
     lines = []
     for p in range(n):
         i, j = p + 1, p + 2
         hf, hc = _f(lay["hf"][p]), _f(lay["h_min"][p] if law == "paper" else 0.0)
+        settled = (f"(v_h{i}>{hf})*(v_vr{i}<=0)+(v_h{i}>{hc})*(v_h{i}<{hf})*(abs(v_vr{i})<{tol})" if rule is None
+                   else rule.settled(i))
         lines += [f"variable h{i} equal x[{j}]-x[{i}]-{_f(lay['R'][p] + lay['R'][p + 1])}",
                   f"variable vr{i} equal vx[{i}]-vx[{j}]",
                   f"variable in{i} equal v_h{i}<{hf}",
-                  f"variable set{i} equal (v_h{i}>{hf})*(v_vr{i}<=0)+(v_h{i}>{hc})*(v_h{i}<{hf})*(abs(v_vr{i})<{tol})",
-                  f"variable e{i} equal (v_h{i}>{hf})*(-v_vr{i})"]
+                  f"variable set{i} equal {settled}",
+                  f"variable e{i} equal " + (f"(v_h{i}>{hf})*(-v_vr{i})" if rule is None else rule.opening(i))]
+    lines += [] if rule is None else rule.clusters()
     every_pair = "*".join(f"v_set{p + 1}" for p in range(n))
     inside = "+".join(f"v_in{p + 1}" for p in range(n))
     return lines + [
@@ -264,15 +292,16 @@ def _stop(chain, lay, law, numerics) -> list:
     ]
 
 
-def _report(chain, lay) -> list:
+def _report(chain, lay, numerics) -> list:
     """The printed e of each pair and the RESULT line: done, fs, steps, time, per pair whether it
-    is out of its film (apart) and e, per sphere its velocity."""
+    is out of its film (apart) and e, per sphere its velocity (with bridges its cluster's)."""
+    speed = "vx[{}]" if _rule(lay, numerics) is None else "v_u{}"
     names = pair_names(chain.N)
     lines = [f'print "e{name} = $(v_e{p + 1}:%.12g)"' for p, name in enumerate(names)]
     fields = ["done $(v_done)", "fs $(f_fs>0)", "steps $(step)", "time $(time:%.12g)"]
     fields += [f"apart{p + 1} $(v_h{p + 1}>{_f(lay['hf'][p])}) e{p + 1} $(v_e{p + 1}:%.12g)"
                for p in range(chain.N - 1)]
-    fields += [f"u{i + 1} $(vx[{i + 1}]:%.12g)" for i in range(chain.N)]
+    fields += [f"u{i + 1} $({speed.format(i + 1)}:%.12g)" for i in range(chain.N)]
     return lines + ['print "RESULT ' + " ".join(fields) + '"']
 
 
@@ -294,5 +323,6 @@ def write(chain, law="paper", numerics=None, inner=None, plugin="wetdavisplugin.
             + [f"neighbor {skin} nsq", "neigh_modify every 1 delay 0 check yes",
                "fix move mobile nve/sphere", f"timestep {_f(lay['dt'])}"]
             + _stop(chain, lay, law, numerics)
-            + ["thermo_style custom step time", "thermo 0", f"run {numerics.max_steps}"] + _report(chain, lay))
+            + ["thermo_style custom step time", "thermo 0", f"run {numerics.max_steps}"]
+            + _report(chain, lay, numerics))
     return "\n".join(_header(chain, law, lay, numerics, inner) + [""] + body) + "\n"

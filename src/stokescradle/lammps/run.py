@@ -1,7 +1,7 @@
 """Run a deck (:mod:`stokescradle.lammps.deck`) in LAMMPS (the wheel's ``lmp``) and read its result.
 
-A deck prints ``RESULT key value ...`` lines; a run that prints none, or fails, raises with the
-last line LAMMPS wrote.
+A deck prints ``RESULT key value ...`` lines; a run that prints none, or fails, raises with
+LAMMPS's ``ERROR`` line, else the last line it wrote.
 """
 from __future__ import annotations
 
@@ -62,7 +62,9 @@ def run_deck(text: str, ranks: int = 1, plugin: bool = True, steps: int = 20_000
     lines = done.stdout.strip().splitlines()
     result = [ln for ln in lines if ln.startswith("RESULT ")]
     if done.returncode != 0 or not result:
-        last = (done.stderr.strip().splitlines() or lines or ["(no output)"])[-1]
+        said = done.stderr.strip().splitlines() + lines
+        # LAMMPS's own message, not the "Last input line" it prints after it
+        last = next((ln for ln in said if ln.startswith("ERROR")), (said or ["(no output)"])[-1])
         raise RuntimeError(f"lmp: {last}")
     rows = [ln.split()[1:] for ln in result]
     return [{k: float(v) for k, v in zip(w[::2], w[1::2])} for w in rows], wall

@@ -12,8 +12,29 @@
    giving the restitution e_dry exactly (contact ends when h = h_min again;
    the dashpot force is NOT clipped, as in the textbook linear model).
 
-   pair_style wet/davis
-   pair_coeff I J hf h_min mu kn e_dry
+   Optional capillary bridge (Davis 2019, Sec. 6.1), per type pair:
+       pair_coeff I J hf h_min mu kn e_dry [sigma S] [theta DEG] [volume V]
+   With sigma > 0 (surface tension; theta the contact angle, 0 <= theta < 90
+   degrees, default 0) an attractive force acts while the films overlap,
+   h < hf, also in dry contact (h <= h_min: the bridge holds a pair shut,
+   the spring-dashpot pushes back):
+     * no volume: the thin-film capillary pressure force of Sec. 6.1,
+           F = 2 pi a* sigma cos(theta),
+       forming when the films touch and rupturing when they part (h = hf);
+     * volume V > 0: the pendular bridge of Willett et al. (2000),
+           F = 2 pi R sigma cos(theta) / (1 + 2.1 S+ + 10 S+^2),
+           S+ = (S/2) sqrt(R/V),  R = 2 a*
+       (R = 2 a*: the Derjaguin form for unequal spheres, R for equal ones),
+       S = max(h - h_min, 0) the separation from dry contact (the bridge's
+       solids touch at h_min: roughness), rupturing at
+           S_c = (1 + theta/2) V^(1/3)   (theta in radians, Lian et al. 1993).
+       At S = 0 this is 4 pi a* sigma cos(theta), twice the thin-film form.
+   The style keeps no pair history, so a bridge forms where it ruptures: at
+   min(S_c, hf - h_min), inside the films (a bridge drawn out beyond the film
+   edge, S_c > hf - h_min, ruptures at the film edge here).
+   The bridge's potential (-integral of F up to its rupture) is tallied in
+   the pair energy with the spring's.  With sigma = 0 (the default) the law
+   above is computed exactly as without the keywords.
 ------------------------------------------------------------------------- */
 
 #include "pair_wet_davis.h"
@@ -26,6 +47,7 @@
 #include "neigh_list.h"
 #include "neighbor.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -39,7 +61,7 @@ PairWetDavis::PairWetDavis(LAMMPS *lmp) : Pair(lmp)
   restartinfo = 0;
   writedata = 0;
   finitecutflag = 1;
-  hf = hmin = mu = kn = edry = zeta = nullptr;
+  hf = hmin = mu = kn = edry = zeta = sigma = costh = theta = volume = nullptr;
   maxrad = nullptr;
 }
 
@@ -54,6 +76,10 @@ PairWetDavis::~PairWetDavis()
     memory->destroy(kn);
     memory->destroy(edry);
     memory->destroy(zeta);
+    memory->destroy(sigma);
+    memory->destroy(costh);
+    memory->destroy(theta);
+    memory->destroy(volume);
     memory->destroy(maxrad);
   }
 }
@@ -72,6 +98,10 @@ void PairWetDavis::allocate()
   memory->create(kn, n, n, "pair:kn");
   memory->create(edry, n, n, "pair:edry");
   memory->create(zeta, n, n, "pair:zeta");
+  memory->create(sigma, n, n, "pair:sigma");
+  memory->create(costh, n, n, "pair:costh");
+  memory->create(theta, n, n, "pair:theta");
+  memory->create(volume, n, n, "pair:volume");
   memory->create(maxrad, n, "pair:maxrad");
 }
 
@@ -82,7 +112,8 @@ void PairWetDavis::settings(int narg, char ** /*arg*/)
 
 void PairWetDavis::coeff(int narg, char **arg)
 {
-  if (narg != 7) error->all(FLERR, "pair_coeff wet/davis: need I J hf h_min mu kn e_dry");
+  if (narg < 7 || narg % 2 == 0)
+    error->all(FLERR, "pair_coeff wet/davis: need I J hf h_min mu kn e_dry [sigma S] [theta DEG] [volume V]");
   if (!allocated) allocate();
 
   int ilo, ihi, jlo, jhi;
@@ -100,6 +131,29 @@ void PairWetDavis::coeff(int narg, char **arg)
   if (mu_one < 0.0 || kn_one <= 0.0) error->all(FLERR, "pair wet/davis: need mu >= 0, kn > 0");
   if (e_one <= 0.0 || e_one > 1.0) error->all(FLERR, "pair wet/davis: need 0 < e_dry <= 1");
 
+  // the bridge's keywords, in any order; theta is given in degrees and kept in radians
+  double sigma_one = 0.0, theta_one = 0.0, volume_one = 0.0;
+  bool bridge_only = false;    // theta or volume given: they need a bridge (sigma > 0)
+  for (int a = 7; a < narg; a += 2) {
+    const bool is_sigma = strcmp(arg[a], "sigma") == 0, is_theta = strcmp(arg[a], "theta") == 0;
+    if (!is_sigma && !is_theta && strcmp(arg[a], "volume") != 0)
+      error->all(FLERR, "pair_coeff wet/davis: unknown keyword {} (sigma, theta or volume)", arg[a]);
+    const double x = utils::numeric(FLERR, arg[a + 1], false, lmp);
+    if (is_sigma) {
+      if (!(x >= 0.0)) error->all(FLERR, "pair wet/davis: need sigma >= 0 (0: no bridge)");
+      sigma_one = x;
+    } else if (is_theta) {
+      if (!(x >= 0.0 && x < 90.0)) error->all(FLERR, "pair wet/davis: need 0 <= theta < 90 (degrees)");
+      theta_one = x * PI / 180.0;
+      bridge_only = true;
+    } else {
+      if (!(x > 0.0)) error->all(FLERR, "pair wet/davis: need volume > 0 (absent: the thin-film bridge)");
+      volume_one = x;
+      bridge_only = true;
+    }
+  }
+  if (bridge_only && sigma_one == 0.0) error->all(FLERR, "pair wet/davis: theta and volume need sigma > 0");
+
   const double le = std::log(e_one);
   const double z = -le / std::sqrt(PI * PI + le * le);
 
@@ -112,6 +166,10 @@ void PairWetDavis::coeff(int narg, char **arg)
       kn[i][j] = kn_one;
       edry[i][j] = e_one;
       zeta[i][j] = z;
+      sigma[i][j] = sigma_one;
+      theta[i][j] = theta_one;
+      costh[i][j] = std::cos(theta_one);
+      volume[i][j] = volume_one;
       setflag[i][j] = 1;
       count++;
     }
@@ -151,6 +209,12 @@ double PairWetDavis::init_one(int i, int j)
     edry[i][j] = std::sqrt(edry[i][i] * edry[j][j]);
     const double le = std::log(edry[i][j]);
     zeta[i][j] = -le / std::sqrt(PI * PI + le * le);
+    // one liquid of two: sigma geometric (no bridge if either has none), the angle arithmetic,
+    // and a volume only if both give one (else the thin-film bridge)
+    sigma[i][j] = std::sqrt(sigma[i][i] * sigma[j][j]);
+    theta[i][j] = 0.5 * (theta[i][i] + theta[j][j]);
+    costh[i][j] = std::cos(theta[i][j]);
+    volume[i][j] = (volume[i][i] > 0.0 && volume[j][j] > 0.0) ? 0.5 * (volume[i][i] + volume[j][j]) : 0.0;
   }
   hf[j][i] = hf[i][j];
   hmin[j][i] = hmin[i][j];
@@ -158,7 +222,40 @@ double PairWetDavis::init_one(int i, int j)
   kn[j][i] = kn[i][j];
   edry[j][i] = edry[i][j];
   zeta[j][i] = zeta[i][j];
+  sigma[j][i] = sigma[i][j];
+  theta[j][i] = theta[i][j];
+  costh[j][i] = costh[i][j];
+  volume[j][i] = volume[i][j];
   return maxrad[i] + maxrad[j] + hf[i][j];
+}
+
+/* the pull of the bridge of a type pair at gap h < hf (header comment), and its potential
+   ``energy`` (minus the work of the pull from h to its rupture gap) */
+double PairWetDavis::bridge(int itype, int jtype, double astar, double h, double &energy) const
+{
+  const double h_f = hf[itype][jtype], h_m = hmin[itype][jtype], vol = volume[itype][jtype];
+  const double pull = 2.0 * PI * astar * sigma[itype][jtype] * costh[itype][jtype];
+  if (vol == 0.0) {
+    energy = -pull * (h_f - h);
+    return pull;
+  }
+  // Willett et al. (2000) with R = 2 a*; the pull of a gap below h_min is that of S = 0
+  const double R = 2.0 * astar;
+  const double k = 0.5 * std::sqrt(R / vol);                     // S+ = k S
+  const double s_end = std::min((1.0 + 0.5 * theta[itype][jtype]) * std::cbrt(vol), h_f - h_m);
+  const double S = std::max(h - h_m, 0.0);
+  if (S >= s_end) {
+    energy = 0.0;
+    return 0.0;
+  }
+  // integral of dS / (1 + 2.1 k S + 10 (k S)^2) = (2 / (k D)) atan((20 k S + 2.1) / D), D^2 = 40 - 2.1^2
+  const double D = std::sqrt(40.0 - 2.1 * 2.1);
+  const double F0 = 2.0 * PI * R * sigma[itype][jtype] * costh[itype][jtype];
+  const double work = F0 * 2.0 / (k * D) *
+      (std::atan((20.0 * k * s_end + 2.1) / D) - std::atan((20.0 * k * S + 2.1) / D));
+  const double sp = k * S;
+  energy = -work - F0 * std::max(h_m - h, 0.0);
+  return F0 / (1.0 + 2.1 * sp + 10.0 * sp * sp);
 }
 
 void PairWetDavis::compute(int eflag, int vflag)
@@ -224,6 +321,11 @@ void PairWetDavis::compute(int eflag, int vflag)
         const double gamma = 2.0 * zeta[itype][jtype] * std::sqrt(k * meff);
         fmag = k * delta - gamma * vn;
         if (eflag) evdwl = 0.5 * k * delta * delta;
+      }
+      if (sigma[itype][jtype] > 0.0 && h < h_f) {
+        double ebridge;
+        fmag -= bridge(itype, jtype, ri * rj / (ri + rj), h, ebridge);
+        if (eflag) evdwl += ebridge;
       }
 
       const double fpair = fmag * rinv;    // f_i = fpair * del

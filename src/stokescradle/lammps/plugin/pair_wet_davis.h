@@ -1,5 +1,6 @@
 /* pair_style wet/davis : normal lubrication (Davis 2019, JFM, Eq. 2.2) + linear
-   spring-dashpot dry contact at gap h_min (stokescradle; see pair_wet_davis.cpp). */
+   spring-dashpot dry contact at gap h_min + an optional capillary bridge (Sec. 6.1)
+   (stokescradle; see pair_wet_davis.cpp). */
 #ifndef LMP_PAIR_WET_DAVIS_H
 #define LMP_PAIR_WET_DAVIS_H
 
@@ -19,8 +20,10 @@ class PairWetDavis : public Pair {
 
  protected:
   double **hf, **hmin, **mu, **kn, **edry, **zeta;    // per type pair
+  double **sigma, **costh, **theta, **volume;         // per type pair: the bridge (theta in rad)
   double *maxrad;                                     // per type max radius
   void allocate();
+  double bridge(int, int, double, double, double &) const;
 };
 
 }    // namespace LAMMPS_NS

@@ -38,7 +38,8 @@ extern "C" __attribute__((visibility("default"))) void lammpsplugin_init(void *l
   plugin.version = "22 Jul 2025";
   plugin.style = "pair";
   plugin.name = "wet/davis";
-  plugin.info = "wet/davis: the film force of Davis (2019), Eq. 2.2, and a dry spring-dashpot at h_min (stokescradle)";
+  plugin.info = "wet/davis: the film force of Davis (2019), Eq. 2.2, a dry spring-dashpot at h_min and a "
+                "capillary bridge (stokescradle)";
   plugin.author = "the stokescradle developers";
   plugin.creator.v1 = (wd_factory1 *) &wet_davis_creator;
   plugin.handle = handle;
