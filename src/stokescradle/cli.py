@@ -135,6 +135,7 @@ _CHAIN = {
     "films": "per pair, combined film / the 1-2 film (default 1)",
     "gaps": "per pair, initial gap / the 1-2 film (default the films: touching)",
     "h_min": "per pair, contact gap (roughness) / the 1-2 film", "e_dry": "per pair, dry restitution (default 1)",
+    "Ca": "per pair, capillary number 3 mu a_12 V / (sigma h12_0) of its bridge (default inf: none; law paper)",
 }
 
 

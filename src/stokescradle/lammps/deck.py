@@ -25,9 +25,11 @@ force depends only on the gap, so the dimensionless result (St, the ratios, h_mi
 does not depend on it.  The contact's stiffness is set by the largest ``overlap`` (a fraction of
 h_min) at a reference speed v, the spread of the initial velocities (at least V), kn = m* (v /
 (overlap h_min))^2 (a light sphere struck by a heavy one can close faster, up to about twice v,
-and overlap more; a pair's bridge adds to v^2 the 2 F (hf - h_min) / m* it can give), and the step by ``steps_per_contact`` steps in the shortest dry contact
-t_c = pi / (omega_0 sqrt(1 - zeta^2)) (:func:`contact`).  A moving wall moves at its speed
-(``fix move linear``).
+and overlap more; a pair's bridge adds to v^2 the 2 F (hf - h_min) / m* its pull F can give), and
+the step by ``steps_per_contact`` steps in the shortest dry contact t_c = pi / (omega_0
+sqrt(1 - zeta^2)) (:func:`contact`).  A moving wall moves at its speed (``fix move linear``).  A
+pair with a bridge whose films touch at t = 0 starts with its bridge formed
+(:func:`.bridges.start_gaps`).
 
 The run stops (``fix halt``, checked every ``check_every`` steps) when every pair is settled:
 out of its film and opening, or in its film, off contact and at rest (|v_r| < v_rest V), and with

@@ -98,4 +98,3 @@ def simulate(St, h_min=None, e_dry=1.0, hf23=1.0, d23=0.0, h23_0=None, doublet=F
                   c_e=c_e, rebound=rebound, Ca=Ca)
     num = deck.Numerics(steps_per_contact=steps_per_contact, overlap=overlap, v_rest=v_rest, max_steps=max_steps)
     return run_chain(c.chain(), law, num, inner, ranks)
-
