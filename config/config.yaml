@@ -186,7 +186,7 @@ capillary:
     h_min: 0.05
     e_dry: [0.9, 1.0]
     xtol: 1.0e-8                       # relative, the bisection of St_s on the certified outcome
-    caption: "St_s of an isolated equal pair (films touching) with a capillary bridge pulling with 1/Ca while its films overlap, bisected on the certified outcome of the exact model (FA or FS) to 1e-8 (within 3e-6 of an independent scipy shooting, tests/test_capillary_figures.py); dashed: the paper's Ca -> inf value (5.11). Bottom: the excess over (5.11), which falls as Ca^(-3/5): the bridge decides near St_s, where the rebound reaches the film edge slowly, even at large Ca."
+    caption: "St_s of an isolated equal pair (films touching) with a capillary bridge pulling with 1/Ca while its films overlap, bisected on the certified outcome of the exact model (FA or FS) to 1e-8 (the bisection; the boundary agrees with an independent scipy shooting to 1e-10, tests/test_capillary_figures.py); dashed: the paper's Ca -> inf value (5.11). Bottom: the excess over (5.11), which falls as Ca^(-3/5): the bridge decides near St_s, where the rebound reaches the film edge slowly, even at large Ca."
   map:
     figure: fig08
     Ca: [1.0, 4.0, 30.0]
