@@ -97,7 +97,7 @@ def _slope(args, s):
 _turn = brentq_for(_slope)
 
 
-@inline
+@hot
 def _graze(Q, code, left, s_a, s_b):
     """The turning point in (s_a, s_b) of an affine event's component (value y_i - c, of sign
     ``left`` at both samples) where it comes closest to zero: a maximum if left < 0, a minimum if
@@ -168,7 +168,7 @@ def events_for(fun):
                     fire = k
         return fire
 
-    @inline
+    @hot
     def _grazed(evargs, k, t0, y0, h, Q, code, left, s_a, s_b, W, atol, rtol):
         """The turning point of :func:`_graze` if the event has crossed there, else -1."""
         s_t = _graze(Q, code, left, s_a, s_b)

@@ -77,7 +77,7 @@ def new_work(n):
 
 
 @inline
-def speeds(R, t, h, v):
+def _speeds(R, t, h, v):
     """The speeds at gaps h and time t into ``v``: the invariants' relation, plus the bridges'
     drift since the phase's start (:mod:`stokescradle.system.coupling`)."""
     velocities(R.S, R.C, R.f, R.x0[H], R.x0[V], h, R.vec[U], v)
@@ -87,10 +87,17 @@ def speeds(R, t, h, v):
             v[p] += dt * R.vec[DRIFT, p]
 
 
+@hot
+def speeds(R, t, h, v):
+    """:func:`_speeds` compiled once: for the events, the end states and the samples, so that
+    numba's inlining copies it into the right-hand side alone (each copy costs compile time)."""
+    _speeds(R, t, h, v)
+
+
 @inline
 def rhs(R, t, y, out):
     v = R.vec[VEL]
-    speeds(R, t, y, v)
+    _speeds(R, t, y, v)
     for p in range(v.size):
         out[p] = -v[p]
 
