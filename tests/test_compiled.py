@@ -3,7 +3,6 @@ import json
 import os
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 PROBE = r"""
@@ -12,13 +11,16 @@ warnings.simplefilter("error")
 from numba.core.registry import CPUDispatcher
 from stokescradle import simulate
 simulate(St=8.0, h_min=0.05)
-counts = {}
+counts, loaded, compiled = {}, 0, []
 for name, mod in list(sys.modules.items()):
     if name.startswith("stokescradle"):
         for k, v in vars(mod).items():
             if isinstance(v, CPUDispatcher) and v.signatures:
                 counts[f"{name}.{k}"] = len(v.signatures)
-print(json.dumps(counts))
+                loaded += sum(v.stats.cache_hits.values())
+                if sum(v.stats.cache_misses.values()):
+                    compiled.append(f"{name}.{k}")
+print(json.dumps({"signatures": counts, "loaded": loaded, "compiled": compiled}))
 """
 
 
@@ -28,14 +30,15 @@ def test_compiles_once_with_one_line_then_loads_from_the_cache(tmp_path):
     assert first.returncode == 0, first.stderr[-2000:]          # no warning (e.g. "cannot cache")
     lines = [ln for ln in first.stderr.splitlines() if ln.strip()]
     assert lines == ["stokescradle: compiling the solver (once; later runs load it from the cache) ..."]
-    counts = json.loads(first.stdout)
+    counts = json.loads(first.stdout)["signatures"]
     assert counts and max(counts.values()) == 1, {k: n for k, n in counts.items() if n > 1}
-    t0 = time.perf_counter()
     again = subprocess.run([sys.executable, "-c", PROBE], env=env, capture_output=True, text=True, timeout=300)
-    assert again.returncode == 0 and again.stderr.strip() == ""    # loaded, not compiled
-    # and loaded indeed (a cache entry whose key changes from process to process, as a closure
-    # over a compiled function's has, is silently compiled again: 13 s, not 1.5 s)
-    assert time.perf_counter() - t0 < 6.0
+    assert again.returncode == 0 and again.stderr.strip() == ""    # no compile announced
+    # and loaded indeed: a cache entry whose key changes from process to process, as a closure
+    # over a compiled function's has, is compiled again silently (13 s, not 1.5 s); numba counts
+    # it as a cache miss of its dispatcher (a count, not a wall time, which a busy machine bends)
+    probe = json.loads(again.stdout)
+    assert probe["loaded"] >= 1 and probe["compiled"] == [], probe["compiled"]
 
 
 def test_every_compiled_module_is_in_the_cache_key():
