@@ -25,7 +25,7 @@ from scipy import integrate as si
 from scipy.optimize import brentq
 
 from . import machine
-from .integrate.events import N_SAMPLES, XTOL, crossed, noise, sign_of
+from .integrate.events import N_SAMPLES, XTOL
 from .phases import coupled
 from .phases.pair import sealed
 from .phases.record import put_state
@@ -50,23 +50,17 @@ def _first_crossing(R, armed, signs, sol, t0, t1, atol, rtol):
     """(k, t) of the first event crossed within the step [t0, t1] of ``sol``, or (-1, nan)."""
     h = t1 - t0
     ss = np.arange(1, N_SAMPLES + 1) / N_SAMPLES
-    ys = sol(t0 + ss * h)
+    ys = np.ascontiguousarray(sol(t0 + ss * h).T)
+    out = np.empty((3, armed.size))
+    coupled.brackets(R, t0, h, ss, ys, armed, signs, atol, rtol, out)
     value = lambda k, s: coupled.event_value(R, k, t0 + s * h, np.ascontiguousarray(sol(t0 + s * h)))  # noqa: E731
     hit, s_hit = -1, math.inf
-    for k in np.nonzero(armed)[0]:
-        left, s_left = signs[k], 0.0
-        for j, s in enumerate(ss):
-            if s_left >= s_hit:
-                break
-            y = np.ascontiguousarray(ys[:, j])
-            right = sign_of(coupled.event_value(R, int(k), t0 + s * h, y), noise(y, armed[k], atol, rtol))
-            if crossed(left, right, armed[k] % 10 - 2):
-                s_root = _locate(lambda x: value(int(k), x), s_left, s, left)
-                if s_root < s_hit:
-                    hit, s_hit = int(k), s_root
-                break
-            if right != 0:
-                left, s_left = right, s
+    for k in np.nonzero(~np.isnan(out[1]))[0]:
+        s_left, s, left = out[:, k]
+        if s_left < s_hit:          # a root of this event lies beyond s_left
+            s_root = _locate(lambda x: value(int(k), x), s_left, s, left)
+            if s_root < s_hit:
+                hit, s_hit = int(k), s_root
     return hit, (t0 + s_hit * h if hit >= 0 else math.nan)
 
 

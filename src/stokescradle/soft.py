@@ -89,10 +89,10 @@ def _force(h, v, hf, h_min, alpha, k, c):
 
 
 @jit
-def _accel(h, v, P, w, k, St, a):
-    """St dv/dt / St of every pair into ``a`` (module docstring); P rows hf, h_min, alpha, c."""
+def _accel(h, v, P, w, k, St, F, a):
+    """St dv/dt / St of every pair into ``a`` (module docstring); P rows hf, h_min, alpha, c;
+    ``F`` scratch (the pair forces): the loop allocates nothing per step."""
     n = h.size
-    F = np.empty(n)
     for p in range(n):
         F[p] = _force(h[p], v[p], P[0, p], P[1, p], P[2, p], k, P[3, p])
     for p in range(n):
@@ -102,6 +102,24 @@ def _accel(h, v, P, w, k, St, a):
         if p + 1 < n:
             s += w[p + 1] * F[p + 1]
         a[p] = s / St
+
+
+@jit
+def _all_out(h, v, P):
+    """Every pair out of its film and not closing."""
+    for p in range(h.size):
+        if not (h[p] >= P[0, p] and v[p] <= 0.0):
+            return False
+    return True
+
+
+@jit
+def _all_outside(h, P):
+    """Every pair out of its film (free flight)."""
+    for p in range(h.size):
+        if not h[p] >= P[0, p]:
+            return False
+    return True
 
 
 @jit
@@ -132,15 +150,20 @@ def _climb(h, v, P, w, St, p):
 def _settled(h, v, P, w, St):
     """(done, final closing speeds) when the end is certain, else (False, v)."""
     n = h.size
-    out = (h >= P[0]) & (v <= 0.0)
     for p in range(n):
         if h[p] < P[1, p]:
             return False, v
-    if np.all(out):
+    if _all_out(h, v, P):
         return True, v
-    rest = (h < P[0]) & (np.abs(v) < REST)
-    if np.all(out | rest):
-        return True, np.where(rest, 0.0, v)
+    resting = True                          # each pair out and not closing, or in its film at rest
+    for p in range(n):
+        resting = resting and ((h[p] >= P[0, p] and v[p] <= 0.0) or (h[p] < P[0, p] and abs(v[p]) < REST))
+    if resting:
+        fin = v.copy()
+        for p in range(n):
+            if h[p] < P[0, p] and abs(v[p]) < REST:
+                fin[p] = 0.0
+        return True, fin
     for p in range(n):
         if h[p] < P[0, p] and v[p] < 0.0:
             return _climb(h, v, P, w, St, p)
@@ -160,10 +183,10 @@ def run_soft(St, h0, v0, P, w, k, dt, max_steps, events):
     dashpot c.  Returns (status, v, h, t, n_events, n_contacts, e_s, full_sep, steps); ``events``
     (rows t, pair, kind) is filled in order (at most its length)."""
     n = h0.size
-    h, v = h0.copy(), v0.copy()
-    a, vh = np.empty(n), np.empty(n)
+    h, v, h_new = h0.copy(), v0.copy(), np.empty(n)
+    a, vh, F = np.empty(n), np.empty(n), np.empty(n)
     e_s = np.full(n, np.nan)
-    _accel(h, v, P, w, k, St, a)
+    _accel(h, v, P, w, k, St, F, a)
     n_ev, n_con, full, contacted, t = 0, 0, False, False, 0.0
     for p in range(n):
         if h[p] <= P[0, p]:
@@ -172,18 +195,21 @@ def run_soft(St, h0, v0, P, w, k, dt, max_steps, events):
         done, fin = _settled(h, v, P, w, St)
         if done:
             return 0, fin, h, t, n_ev, n_con, e_s, full, step
-        if np.all(h >= P[0]):                    # free flight: no force, cross it in one step
+        if _all_outside(h, P):                   # free flight: no force, cross it in one step
             tau = np.inf
             for p in range(n):
                 if v[p] > 0.0:
                     tau = min(tau, (h[p] - P[0, p]) / v[p])
             if tau > dt:
-                h = h - (tau - dt) * v
+                for p in range(n):
+                    h[p] = h[p] - (tau - dt) * v[p]
                 t += tau - dt
-        vh[:] = v + 0.5 * dt * a
-        h_new = h - dt * vh
-        _accel(h_new, vh, P, w, k, St, a)
-        v = vh + 0.5 * dt * a
+        for p in range(n):
+            vh[p] = v[p] + 0.5 * dt * a[p]
+            h_new[p] = h[p] - dt * vh[p]
+        _accel(h_new, vh, P, w, k, St, F, a)
+        for p in range(n):
+            v[p] = vh[p] + 0.5 * dt * a[p]
         t += dt
         for p in range(n):
             if h[p] >= P[0, p] > h_new[p]:
@@ -194,8 +220,8 @@ def run_soft(St, h0, v0, P, w, k, dt, max_steps, events):
                 n_ev = _log(events, n_ev, t, p, 2)
                 if np.isnan(e_s[p]):
                     e_s[p] = -v[p]
-        h = h_new
-        if contacted and np.all(h >= P[0]):
+        h, h_new = h_new, h
+        if contacted and _all_outside(h, P):
             full = True
     return 1, v, h, t, n_ev, n_con, e_s, full, max_steps
 

@@ -22,6 +22,12 @@ an event cannot change sign within a step when its value at the start exceeds |h
   crossing and recrossing within one sampling interval is not missed;
 * ``update_signs``: the signs at the end of an accepted step with no crossing.
 
+``brackets_for(fun)`` compiles ``brackets``, for a stepper whose interpolant is not this module's
+(a scipy solver's dense output, :mod:`stokescradle.scipy_stepper`): each armed event sampled at
+states given at the sample points, and the first sampled interval across which it crosses; the
+sampling of ``first_crossing`` in one compiled call (from Python, one call per step instead of
+some thirty), the refinement left to the caller.
+
 :func:`scratch` allocates the rows these need (the sign carried along the step and where it was
 last nonzero, per event; a state on the interpolant and the two states beside the start, per
 component), so that locating an event allocates nothing.
@@ -225,3 +231,29 @@ def events_for(fun):
                     signs[k] = r
 
     return start_signs, first_crossing, update_signs
+
+
+def brackets_for(fun):
+    """``brackets`` (module docstring) compiled for the event function ``fun``."""
+
+    @jit
+    def brackets(evargs, t0, h, ss, ys, armed, signs, atol, rtol, out):
+        """For each armed event k, sampled at the states ``ys[j]`` at t0 + ss[j] h (ss increasing in
+        (0, 1]): its first crossing between samples, into out[0, k] (the last sample of nonzero
+        sign before it, 0 for the start), out[1, k] (the sample past it; nan: no crossing) and
+        out[2, k] (the sign at out[0, k])."""
+        for k in range(signs.size):
+            out[1, k] = np.nan
+            if armed[k] == 0:
+                continue
+            left, s_left = signs[k], 0.0
+            for j in range(ss.size):
+                y = ys[j]
+                right = sign_of(fun(evargs, k, t0 + ss[j] * h, y), noise(y, armed[k], atol, rtol))
+                if crossed(left, right, _direction(armed[k])):
+                    out[0, k], out[1, k], out[2, k] = s_left, ss[j], left
+                    break
+                if right != 0.0:
+                    left, s_left = right, ss[j]
+
+    return brackets

@@ -40,7 +40,7 @@ from collections import namedtuple
 import numpy as np
 
 from ..integrate import dense, dopri
-from ..integrate.events import N_SAMPLES, events_for, scratch
+from ..integrate.events import N_SAMPLES, brackets_for, events_for, scratch
 from ..jit import borrow, hot, inline, jit
 from ..layout import ALPHA, CAP, HF, H_MIN, C_E, INV_PG, Scene
 from ..state import (CONTACT, FINAL, GLUE, H, INS, LIMIT, RELEASE, SEALED, SEPARATE, ST_MAX_STEPS,
@@ -121,6 +121,7 @@ def event_value(R, k, t, y):
 
 step, initial_step = dopri.dopri_for(rhs)
 start_signs, first_crossing, update_signs = events_for(event_value)
+brackets = brackets_for(event_value)
 
 
 @hot
