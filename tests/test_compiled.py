@@ -10,16 +10,21 @@ import json, sys, warnings
 warnings.simplefilter("error")
 from numba.core.registry import CPUDispatcher
 from stokescradle import simulate
+
+
+def dispatchers():
+    for name, mod in list(sys.modules.items()):
+        if name.startswith("stokescradle"):
+            for k, v in vars(mod).items():
+                if isinstance(v, CPUDispatcher) and v.signatures:
+                    yield f"{name}.{k}", v
+
+
 simulate(St=8.0, h_min=0.05)
-counts, loaded, compiled = {}, 0, []
-for name, mod in list(sys.modules.items()):
-    if name.startswith("stokescradle"):
-        for k, v in vars(mod).items():
-            if isinstance(v, CPUDispatcher) and v.signatures:
-                counts[f"{name}.{k}"] = len(v.signatures)
-                loaded += sum(v.stats.cache_hits.values())
-                if sum(v.stats.cache_misses.values()):
-                    compiled.append(f"{name}.{k}")
+counts = {name: len(v.signatures) for name, v in dispatchers()}
+simulate(St=8.0, h_min=0.05, method="RK45")     # the scipy stepper calls compiled code from Python
+loaded = sum(sum(v.stats.cache_hits.values()) for _, v in dispatchers())
+compiled = [name for name, v in dispatchers() if sum(v.stats.cache_misses.values())]
 print(json.dumps({"signatures": counts, "loaded": loaded, "compiled": compiled}))
 """
 

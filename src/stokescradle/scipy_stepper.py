@@ -97,7 +97,7 @@ def _phase(method, S, C, K, N, kin, lim, out, tr, n_tr, steps, nfev, W):
     fun = functools.partial(_rhs, R, W.vec[coupled.F1])
     y0 = kin.x[H].copy()
     f0 = fun(kin.t, y0)
-    fire = coupled.start_signs(R, kin.t, y0, f0, W.armed, W.signs, W.ev)
+    fire = coupled.signs_at_start(R, kin.t, y0, f0, W.armed, W.signs, W.ev)
     if fire >= 0:
         return coupled.event_end(R, kin, fire, kin.t, y0, out), n_tr, steps, nfev
     solver = getattr(si, method)(fun, kin.t, y0, lim.t_stop, rtol=N.rtol, atol=N.atol, max_step=N.max_step,
@@ -123,7 +123,7 @@ def _phase(method, S, C, K, N, kin, lim, out, tr, n_tr, steps, nfev, W):
         if k >= 0:
             return coupled.event_end(R, kin, k, float(t_hit), np.ascontiguousarray(sol(t_hit)), out), n_tr, steps, nfev
         y = np.ascontiguousarray(solver.y, dtype=float)
-        coupled.update_signs(R, float(t1), y, W.armed, W.signs, N.atol, N.rtol)
+        coupled.signs_after_step(R, float(t1), y, W.armed, W.signs, N.atol, N.rtol)
         now.x[H, :] = y
         coupled.speeds(R, float(t1), now.x[H], now.x[V])
         now = State(float(t1), now.x, now.f)

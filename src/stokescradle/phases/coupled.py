@@ -121,7 +121,30 @@ def event_value(R, k, t, y):
 
 step, initial_step = dopri.dopri_for(rhs)
 start_signs, first_crossing, update_signs = events_for(event_value)
-brackets = brackets_for(event_value)
+_brackets = brackets_for(event_value)
+
+
+# For callers in Python (stokescradle.scipy_stepper), top-level functions: numba keys the cache
+# entry of a closure on its captured values, and a captured compiled function pickles with an id
+# drawn afresh in every process, so a closure called from Python would be compiled again in every
+# process (and its cache grow by one entry each time).
+@jit
+def signs_at_start(R, t, y, fy, armed, signs, W):
+    """:func:`start_signs` of the events of the phase ``R``."""
+    return start_signs(R, t, y, fy, armed, signs, W)
+
+
+@jit
+def signs_after_step(R, t, y, armed, signs, atol, rtol):
+    """:func:`update_signs` of the events of the phase ``R``."""
+    update_signs(R, t, y, armed, signs, atol, rtol)
+
+
+@jit
+def brackets(R, t0, h, ss, ys, armed, signs, atol, rtol, out):
+    """The sampled crossings of the events of the phase ``R`` along a step
+    (:func:`stokescradle.integrate.events.brackets_for`)."""
+    _brackets(R, t0, h, ss, ys, armed, signs, atol, rtol, out)
 
 
 @hot
