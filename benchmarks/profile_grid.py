@@ -8,7 +8,8 @@ asks numba's execution engine where each was loaded, and writes them as perf's m
 ``/tmp/perf-<pid>.map``.  Then it runs the grid of ``benchmarks/bench_maps.py`` (60 x 40 points,
 e_dry 0.9, h_min 0.05) in a loop for ``--seconds``, through this package's compiled loop
 (``runner.run``) or, with ``--commit``, through an older package loaded from the git history as
-``sc<commit>`` (2186869: its ``batch.run_many``), kept in the temporary directory with its cache.
+``sc<commit>`` (its ``runner.run``, or before the N-sphere core, e.g. 2186869, its
+``batch.run_many``), kept in the temporary directory with its cache.
 
 With ``--record`` it attaches ``perf record`` to itself for the loop alone and prints the
 functions that take the most time, in us per trajectory (a function's share of the samples
@@ -81,14 +82,16 @@ def grid():
     return (x.ravel() for x in np.meshgrid(np.linspace(3, 10, 60), np.linspace(0, 4, 40)))
 
 
-def loop_of_this_package():
-    from stokescradle import runner, simulate
-    from stokescradle.params import Chain, Settings
+def loop_of_package(name):
+    """The grid through the compiled loop (``runner.run``) of the package ``name``, this one or
+    an older one from the history that has it (``sc<commit>``)."""
+    package = importlib.import_module(name)
+    runner, params = (importlib.import_module(f"{name}.{m}") for m in ("runner", "params"))
     S, D = grid()
-    simulate(St=5.0, d23=1.0, h_min=0.05, e_dry=0.9)
+    package.simulate(St=5.0, d23=1.0, h_min=0.05, e_dry=0.9)
     P = runner.pack(runner.chain_arrays(
-        [Chain(St=float(St), gaps=(1.0, 1.0 + float(d)), h_min=0.05, e_dry=0.9) for St, d in zip(S, D)]))
-    s = Settings(rtol=a.rtol, atol=a.rtol / 100)
+        [params.Chain(St=float(St), gaps=(1.0, 1.0 + float(d)), h_min=0.05, e_dry=0.9) for St, d in zip(S, D)]))
+    s = params.Settings(rtol=a.rtol, atol=a.rtol / 100)
     return S.size, lambda: runner.run(P, s)
 
 
@@ -100,6 +103,9 @@ def loop_of_commit(commit):
         subprocess.run(["tar", "-x", "-C", str(root)], input=tar, check=True)
         (root / "src" / "stokescradle").rename(root / f"sc{commit}")
     sys.path.insert(0, str(root))
+    os.environ["PYTHONPATH"] = os.pathsep.join([str(root)] + [p for p in [os.environ.get("PYTHONPATH")] if p])
+    if (root / f"sc{commit}" / "runner.py").exists():       # the N-sphere core: its compiled loop
+        return loop_of_package(f"sc{commit}")
     batch = importlib.import_module(f"sc{commit}.batch")
     Settings = importlib.import_module(f"sc{commit}.params").Settings
     S, D = grid()
@@ -139,7 +145,7 @@ def table(data, us_per_trajectory):
 
 
 catch_cache_loads()
-n, run = loop_of_commit(a.commit) if a.commit else loop_of_this_package()
+n, run = loop_of_commit(a.commit) if a.commit else loop_of_package("stokescradle")
 mapped = write_perf_map()
 if a.record and not mapped:
     sys.exit("profile_grid.py: the package was compiled in this run, not loaded from its cache: run again")

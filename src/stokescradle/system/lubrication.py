@@ -23,7 +23,6 @@ import numpy as np
 from numba.extending import register_jitable
 
 
-
 def force_factor(h, hf=1.0):
     """f(h) of Eq. (2.2) in dimensionless form; zero outside the film (h >= hf).  Vectorised."""
     h = np.asarray(h, dtype=float)
@@ -76,14 +75,14 @@ def phi_scalar(h: float, hf: float) -> float:
     u = h / hf - 1.0
     if u <= -EDGE:
         return math.log1p(u) - u + 0.5 * u * u
-    total, term, k = 0.0, u * u * u, 3.0
+    total, term, k, odd = 0.0, u * u * u, 3.0, True
     while k < MAX_TERMS:            # |u| < 1/4: 1e-17 is reached by k = 28; a nan h ends here
-        add = term / k if k % 2.0 == 1.0 else -term / k
+        add = term / k if odd else -term / k
         total += add
         if abs(add) <= 1e-17 * abs(total) or total == 0.0:
             return total
         term *= u
-        k += 1.0
+        k, odd = k + 1.0, not odd
     return math.nan
 
 
@@ -98,16 +97,18 @@ def phi_step(h0: float, d: float, hf: float) -> float:
     if u >= 0.0:
         return -phi_scalar(h0, hf)
     if u0 > -EDGE and u > -EDGE:
-        P, up, total, k = 1.0, 1.0, 0.0, 1.0
-        while k < MAX_TERMS:
+        # P_k = u P_(k-1) + u0**(k-1) from P_1 = 1, summed from k = 3 (the sign kept by a flag:
+        # a float modulo per term cost an eighth of the call)
+        up, P = u0 * u0, u * (u + u0) + u0 * u0
+        total, k, odd = 0.0, 3.0, True
+        while k <= MAX_TERMS:
+            add = P / k if odd else -P / k
+            total += add
+            if abs(add) <= 1e-17 * abs(total) or total == 0.0:
+                return (u if h0 >= hf else d / hf) * total      # d itself: u - u0 rounds
             up *= u0
             P = u * P + up
-            k += 1.0
-            if k >= 3.0:
-                add = P / k if k % 2.0 == 1.0 else -P / k
-                total += add
-                if abs(add) <= 1e-17 * abs(total) or total == 0.0:
-                    return (u if h0 >= hf else d / hf) * total      # d itself: u - u0 rounds
+            k, odd = k + 1.0, not odd
         return math.nan
     if h0 >= hf:
         return phi_scalar(h0 + d, hf)
