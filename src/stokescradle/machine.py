@@ -459,8 +459,8 @@ def machine_for(integrated, model):
 
 def warm(part="all"):
     """Compile (or load from the cache) the machine's entry point, or one of its parts with the
-    argument types the entry point passes them ("pair": the 1-D phase and the bookkeeping;
-    "coupled": the integrated and the free phases), so that :mod:`stokescradle.jit` can compile
+    argument types the entry point passes them ("pair": the 1-D and free phases and the
+    bookkeeping; "coupled": the integrated phase), so that :mod:`stokescradle.jit` can compile
     the parts in parallel processes."""
     one = lambda a, b: [[a, b]]     # noqa: E731
     St, pairs, spheres = layout.pack([8.0], dict(hf=one(1, 1), h0=one(1, 1), v0=one(1, 0), alpha=one(1, 1),
@@ -471,18 +471,18 @@ def warm(part="all"):
     ev, tr, ph = np.empty((4, 3)), np.empty((4, 5)), np.empty((4, 3))
     S, B = layout.scene(St[0], pairs[0], spheres[0]), new_buffers(2)
     lim, zero = Lim(np.inf, True, False, 1e-13), np.int64(0)
+    kin = layout.initial(pairs[0], B.cur)
     if part == "pair":
-        kin = layout.initial(pairs[0], B.cur)
         book, n_ev, status = begin(S, kin, B.C, N, ev)
         end, _ = pair_phase(S, B.C, kin, lim, B.nxt, tr, zero)
         transition(S, B.C, N, end, book, ev, n_ev)
         resolution(S, B.C, N, kin, book, B.Ku)
-    elif part == "coupled":
-        kin = layout.initial(pairs[0], B.cur)
-        begin(S, kin, B.C, N, ev)
+        free_phase(S, kin, lim, B.nxt, tr, zero)
+    elif part == "coupled":         # both films entered by hand: begin() is the other part's
+        kin.f[INS, :] = 1
+        couple(S, kin.f, B.C)
         invariants(S, B.C, kin, B.Ku[1], B.Ku[0])
         integrated_phase(S, B.C, B.Ku[0], N, kin, lim, B.nxt, tr, zero, zero, zero, B.W)
-        free_phase(S, kin, lim, B.nxt, tr, zero)
     else:
         summ, per_pair = layout.outputs(1, 2)
         run_many(St, pairs, spheres, N, Rec(False, np.nan), ev, tr, ph, summ, per_pair)
