@@ -31,7 +31,6 @@ inline = njit(cache=True, inline="always")
 hot = njit(cache=True, error_model="numpy", _nrt=False)
 
 
-
 @intrinsic
 def borrow(typingctx, a):
     """A view of the array ``a`` that carries no reference count, for the arrays of the
