@@ -105,12 +105,15 @@ def _accel(h, v, P, w, k, St, F, a):
 
 
 @jit
-def _all_out(h, v, P):
-    """Every pair out of its film and not closing."""
-    for p in range(h.size):
-        if not (h[p] >= P[0, p] and v[p] <= 0.0):
-            return False
-    return True
+def _out(h, v, P, p):
+    """Pair p out of its film and not closing."""
+    return h[p] >= P[0, p] and v[p] <= 0.0
+
+
+@jit
+def _resting(h, v, P, p):
+    """Pair p in its film and at rest."""
+    return h[p] < P[0, p] and abs(v[p]) < REST
 
 
 @jit
@@ -153,15 +156,16 @@ def _settled(h, v, P, w, St):
     for p in range(n):
         if h[p] < P[1, p]:
             return False, v
-    if _all_out(h, v, P):
-        return True, v
-    resting = True                          # each pair out and not closing, or in its film at rest
+    out, settled = True, True
     for p in range(n):
-        resting = resting and ((h[p] >= P[0, p] and v[p] <= 0.0) or (h[p] < P[0, p] and abs(v[p]) < REST))
-    if resting:
+        out = out and _out(h, v, P, p)
+        settled = settled and (_out(h, v, P, p) or _resting(h, v, P, p))
+    if out:
+        return True, v
+    if settled:
         fin = v.copy()
         for p in range(n):
-            if h[p] < P[0, p] and abs(v[p]) < REST:
+            if _resting(h, v, P, p):
                 fin[p] = 0.0
         return True, fin
     for p in range(n):
