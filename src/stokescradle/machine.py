@@ -67,7 +67,7 @@ from collections import namedtuple
 import numpy as np
 
 from . import layout
-from .jit import jit
+from .jit import inline, jit
 from .phases.coupled import integrated_phase, new_work
 from .phases.free import free_phase
 from .phases.pair import pair_phase
@@ -102,6 +102,8 @@ MODELS = ("closed form", "quadrature", "DOP54", "scipy")
 CLOSED, QUADRATURE, DOP54, SCIPY = range(4)
 ZERO_RULES = ("", "closed form", "converged")
 RUNNING = -1
+#: the runs of :func:`run_many`'s convergence test: as asked, 1000 times tighter, with a finer zero rule
+FIRST, TIGHTER, FINER = range(3)
 MAX_CHAIN = 100_000
 EPS = 2.220446049250313e-16
 
@@ -374,7 +376,7 @@ def finer(N, decisive, scale):
 stepper_phase, STEPPER = integrated_phase, DOP54
 
 
-@jit
+@inline
 def attempt(S, pairs, N, rec, ev, tr, ph, B):
     """One run of the chain with parameters ``S`` and initial state from its rows ``pairs`` to a
     certified end or a limit; with ``rec.record`` the final phase is recorded once more, to
@@ -429,18 +431,28 @@ def run_many(St, pairs, spheres, N, rec, ev, tr, ph, summ, per_pair):
     """One run to a certified end or a limit for every chain of the batch (:mod:`stokescradle.layout`),
     summaries into ``summ`` and ``per_pair``; the logs ``ev`` (events), ``tr`` (states, if
     ``rec.record``) and ``ph`` (phases) hold the last chain (pass empty ones for summaries only)
-    and, when the convergence test ran, its second run."""
+    and, when the convergence test ran, its second run.  :func:`attempt` is called from one place
+    and inlined here: a compiled callee is linked into its caller's code and optimised there once
+    more, so a separate ``attempt`` cost the first compile the whole machine twice."""
     B = new_buffers(pairs.shape[2])
     for j in range(St.size):
         S = layout.scene(St[j], pairs[j], spheres[j])
-        r = attempt(S, pairs[j], N, rec, ev, tr, ph, B)
-        if r.status == ST_AMBIGUOUS:            # the convergence test (module docstring)
-            N2 = tighter(N)
-            r2, resolved = converged(r, attempt(S, pairs[j], N2, rec, ev, tr, ph, B))
-            if resolved:                        # a real speed: a run that lets its sign decide
-                r3 = attempt(S, pairs[j], finer(N2, r2.decisive, r2.scale), rec, ev, tr, ph, B)
-                r2 = _merged(r2, r3, r3.status, r3.zero) if r3.status != ST_AMBIGUOUS else converged(r2, r3)[0]
-            r = r2
+        Nj, stage = N, FIRST
+        while True:
+            new = attempt(S, pairs[j], Nj, rec, ev, tr, ph, B)
+            if stage == FIRST:
+                r = new
+                if r.status != ST_AMBIGUOUS:
+                    break
+                Nj, stage = tighter(N), TIGHTER     # the convergence test (module docstring)
+            elif stage == TIGHTER:
+                r, resolved = converged(r, new)
+                if not resolved:
+                    break
+                Nj, stage = finer(Nj, r.decisive, r.scale), FINER  # a real speed: its sign decides
+            else:
+                r = _merged(r, new, new.status, new.zero) if new.status != ST_AMBIGUOUS else converged(r, new)[0]
+                break
         layout.write(r, summ[j], per_pair[j])
 
 
