@@ -2,7 +2,6 @@
 and its range (within a second, never a hang), or a certified result: one case per row of the
 inputs that once slipped through (numerics, types, brackets, arrays, the CLI, valid inputs that
 ended undetermined)."""
-import math
 import subprocess
 import sys
 import time

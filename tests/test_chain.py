@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from stokescradle import pairwise as pw
-from stokescradle import simulate, simulate_chain, simulate_chains, simulate_many
+from stokescradle import simulate_chain, simulate_chains, simulate_many
 from stokescradle.result import sphere_velocities
 from stokescradle.system.geometry import pairs as pair_geometry
 

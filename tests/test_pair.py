@@ -10,7 +10,7 @@ from stokescradle import pairwise as pw
 from stokescradle import simulate
 from stokescradle import layout, runner
 from stokescradle.phases import pair, path
-from stokescradle.state import CONTACT, FINAL, H, INS, SEPARATE, TOUCH, V, Lim, State, new_state
+from stokescradle.state import CONTACT, FINAL, H, INS, SEPARATE, TOUCH, V, Lim, new_state
 from stokescradle.system.coupling import couple, new_coupling
 from stokescradle.system.lubrication import f_scalar, phi_scalar
 

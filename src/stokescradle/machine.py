@@ -73,7 +73,7 @@ from .phases.free import free_phase
 from .phases.pair import pair_phase
 from .phases.record import put_row, put_state
 from .state import (CONTACT, FINAL, GLUE, H, INS, RELEASE, SEALED, SEPARATE, ST_AMBIGUOUS, ST_CERTIFIED,
-                    ST_CHAIN, ST_MAX_EVENTS, ST_ZERO_UNDECIDED, TOUCH, V, Lim, State, copy_into, n_inside,
+                    ST_CHAIN, ST_MAX_EVENTS, ST_ZERO_UNDECIDED, TOUCH, V, Lim, copy_into, n_inside,
                     new_state)
 from .system.contact import contact_gap, impulse
 from .system.coupling import (LAM_L, LAM_R, NXT, PRV, bridge, bridged, contact_force, couple, force, invariants,

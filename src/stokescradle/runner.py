@@ -14,7 +14,7 @@ import math
 import numpy as np
 
 from . import jit, layout, machine
-from .params import Chain, Settings
+from .params import Settings
 from .result import label
 from .state import ST_CERTIFIED, STATUS
 from .system import geometry

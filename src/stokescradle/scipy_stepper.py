@@ -31,6 +31,9 @@ from .phases.pair import sealed
 from .phases.record import put_state
 from .state import FINAL, H, LIMIT, SEALED, ST_MAX_STEPS, ST_STEP_SIZE, ST_T_MAX, V, End, State, copy_into
 
+#: the sample points of a step, as fractions of it (the compiled machine's, N_SAMPLES of them)
+SAMPLES = np.arange(1, N_SAMPLES + 1) / N_SAMPLES
+
 
 def _locate(g, s_a, s_b, left):
     """Root in (s_a, s_b] of g, which has sign ``left`` just after s_a."""
@@ -49,10 +52,9 @@ def _locate(g, s_a, s_b, left):
 def _first_crossing(R, armed, signs, sol, t0, t1, atol, rtol):
     """(k, t) of the first event crossed within the step [t0, t1] of ``sol``, or (-1, nan)."""
     h = t1 - t0
-    ss = np.arange(1, N_SAMPLES + 1) / N_SAMPLES
-    ys = np.ascontiguousarray(sol(t0 + ss * h).T)
+    ys = np.ascontiguousarray(sol(t0 + SAMPLES * h).T)
     out = np.empty((3, armed.size))
-    coupled.brackets(R, t0, h, ss, ys, armed, signs, atol, rtol, out)
+    coupled.brackets(R, t0, h, SAMPLES, ys, armed, signs, atol, rtol, out)
     value = lambda k, s: coupled.event_value(R, k, t0 + s * h, np.ascontiguousarray(sol(t0 + s * h)))  # noqa: E731
     hit, s_hit = -1, math.inf
     for k in np.nonzero(~np.isnan(out[1]))[0]:
@@ -65,7 +67,7 @@ def _first_crossing(R, armed, signs, sol, t0, t1, atol, rtol):
 
 
 def _record(R, sol, t0, t1, t_hit, now, tr, n_tr):
-    for s in np.arange(1, N_SAMPLES) / N_SAMPLES:
+    for s in SAMPLES[:-1]:
         t = t0 + s * (t1 - t0)
         if not math.isnan(t_hit) and t >= t_hit:
             break

@@ -139,16 +139,10 @@ def _locate_for(on_step):
     return locate
 
 
-def events_for(fun):
-    """(start_signs, first_crossing, update_signs) compiled for the event function ``fun``."""
-
-    @inline
-    def on_step(args, s):
-        evargs, k, t0, y0, h, Q, y = args
-        evaluate(y0, h, Q, s, y)
-        return fun(evargs, k, t0 + s * h, y)
-
-    locate = _locate_for(on_step)
+def _start_for(fun):
+    """The compiled ``start_signs(evargs, t, y, fy, armed, signs, W)`` of the event function
+    ``fun`` (module docstring): the signs at a phase's start, the first event that fires there
+    (-1: none)."""
 
     @hot
     def start_signs(evargs, t, y, fy, armed, signs, W):
@@ -173,6 +167,21 @@ def events_for(fun):
                 if fire < 0 and d_k != 0 and signs[k] == d_k:
                     fire = k
         return fire
+
+    return start_signs
+
+
+def events_for(fun):
+    """(start_signs, first_crossing, update_signs) compiled for the event function ``fun``."""
+
+    @inline
+    def on_step(args, s):
+        evargs, k, t0, y0, h, Q, y = args
+        evaluate(y0, h, Q, s, y)
+        return fun(evargs, k, t0 + s * h, y)
+
+    locate = _locate_for(on_step)
+    start_signs = _start_for(fun)
 
     @hot
     def _grazed(evargs, k, t0, y0, h, Q, code, left, s_a, s_b, W, atol, rtol):

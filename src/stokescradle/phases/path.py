@@ -51,7 +51,6 @@ from ..state import CONTACT, FINAL, SEPARATE
 from ..system.forces import f_jit as f
 from ..system.forces import phi_jit as phi
 from ..system.forces import phi_step_jit as phi_step
-from ..system.lubrication import EDGE
 
 #: the path: S v = K + Phi(h; hf) from h0 (where S v = Sv0); sigma = -1 closing, +1 opening;
 #: h_star the stall gap ahead (-1 if there is none).  Its zone (module docstring): singular point ``pz`` (nan: none),
