@@ -1,13 +1,13 @@
 """The house rules a reader can check by eye, checked by machine: no function over 80 lines, and no
 module-level import left unused (dead code a linter would flag; the project carries no linter, so
-this is its check).  Over the package, the workflow's scripts, the benchmarks, the tests and CI."""
+this is its check).  Over the package, the workflow's scripts and notebooks, the benchmarks, the tests and CI."""
 import ast
 import pathlib
 
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-FILES = sorted(p for d in ("src/stokescradle", "workflow/scripts", "benchmarks", "tests", ".ci")
+FILES = sorted(p for d in ("src/stokescradle", "workflow/scripts", "workflow/notebooks", "benchmarks", "tests", ".ci")
                for p in (ROOT / d).rglob("*.py"))
 MAX_LINES = 80
 

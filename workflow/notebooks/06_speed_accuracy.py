@@ -24,7 +24,6 @@
 
 # %%
 import numpy as np
-import pandas as pd
 from IPython.display import Markdown
 
 from stokescradle import simulate
