@@ -68,7 +68,7 @@ import numpy as np
 
 from . import layout
 from .jit import inline, jit
-from .phases.coupled import integrated_phase, new_work
+from .phases.coupled import at_rest, clusters, integrated_phase, new_work, reduced
 from .phases.free import free_phase
 from .phases.pair import pair_phase
 from .phases.record import put_row, put_state
@@ -485,6 +485,11 @@ def warm(part="all"):
     lim, zero = Lim(np.inf, True, False, 1e-13), np.int64(0)
     kin = layout.initial(pairs[0], B.cur)
     if part == "pair":
+        # first, the coupled phase's certificate: this process has it cached by the time the
+        # other, which needs it later, gets there (the parts even, docs/performance.md)
+        R = reduced(S, B.C, B.Ku[0], kin, B.W)
+        clusters(R, B.W)
+        at_rest(R, B.W.vec[0], kin.x[V], 0.0, B.W)
         book, n_ev, status = begin(S, kin, B.C, N, ev)
         end, _ = pair_phase(S, B.C, kin, lim, B.nxt, tr, zero)
         transition(S, B.C, N, end, book, ev, n_ev)

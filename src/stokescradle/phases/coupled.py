@@ -310,16 +310,16 @@ def _span(R, c, W):
 
 
 @hot
-def _reach(R, c, y, v, W, left):
-    """(reach, shift) of a cluster next to a pair out of its film (``left``: the cluster lies left
-    of it): the most its internal motion can move its end sphere towards that pair, the sum of
-    mass shares times the largest opening each of its gaps can still make (the chord bound of
-    concave Phi on the box; the film edge for a cluster its bridges hold, :func:`_held`); and
+def _reach(R, c, o, y, v, W):
+    """(reach, shift) of cluster c next to the pair o out of its film (on its left if c < o): the
+    most its internal motion can move its end sphere towards that pair, the sum of mass shares
+    times the largest opening each of its gaps can still make (the chord bound of concave Phi on
+    the box; the film edge for a cluster its bridges hold, :func:`_held`); and
     the sum of the shares times the speeds v, the end sphere's speed relative to the cluster's
     centre of mass (towards the pair), which is its final speed's difference."""
     if c < 0:
         return 0.0, 0.0
-    S, x = R.S, W.vec
+    S, x, left = R.S, W.vec, c < o
     lo_s, hi_s = _span(R, c, W)
     total = 0.0
     for i in range(lo_s, hi_s + 1):
@@ -400,10 +400,10 @@ def at_rest(R, y, v, res, W):
         cr = W.clus[ci[NXT, o]] if _in_film(R, ci[NXT, o]) else -1
         if (cl >= 0 and x[PULLED, cl] != 0.0) or (cr >= 0 and x[PULLED, cr] != 0.0):
             # K_o drifts: its final speed from the centres of mass' speeds
-            x[C_OUT, o] = v[o] + _reach(R, cl, y, v, W, True)[1] + _reach(R, cr, y, v, W, False)[1]
+            x[C_OUT, o] = v[o] + _reach(R, cl, o, y, v, W)[1] + _reach(R, cr, o, y, v, W)[1]
         if x[C_OUT, o] > res:
             return -1.0
-        if y[o] - _reach(R, cl, y, v, W, True)[0] - _reach(R, cr, y, v, W, False)[0] < entry_gap(R.S, o):
+        if y[o] - _reach(R, cl, o, y, v, W)[0] - _reach(R, cr, o, y, v, W)[0] < entry_gap(R.S, o):
             return -1.0
     return zero
 
