@@ -88,7 +88,7 @@ def test_chunked_map_equals_unchunked_byte_for_byte(tmp_path):
 
 def test_the_compile_job_says_on_the_console_what_it_does_before_its_silence(tmp_path, capfd):
     """The default profile echoes no job block (nor the rule's message): the script's own line on
-    stderr, before its output goes to the log, is what the console shows for 10-45 s."""
+    stderr, before its output goes to the log, is what the console shows for some 40 s."""
     import runpy
     import types
     sm = types.SimpleNamespace(log=[str(tmp_path / "compile.log")], output=[str(tmp_path / "compiled.txt")])

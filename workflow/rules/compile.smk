@@ -13,6 +13,6 @@ rule compile:
         runtime=10,
         mem_mb=2000,
     message:
-        "numba compiles the solver into its cache (once per change of its sources; about 45 s)"
+        "numba compiles the solver into its cache (once per change of its sources; about 40 s)"
     script:
         "../scripts/compile.py"

@@ -10,7 +10,7 @@ from stokescradle.params import Collision
 from stokescradle.rk2 import simulate_rk2
 
 ANNOUNCE = ("compile: numba compiles the solver into its cache (once per change of its sources; "
-            "about 45 s on two cores)")
+            "about 40 s on two cores)")
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 print(ANNOUNCE, file=sys.stderr, flush=True)
