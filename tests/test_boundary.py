@@ -9,7 +9,8 @@ import time
 import numpy as np
 import pytest
 
-from stokescradle import critical_St, simulate, simulate_many
+from stokescradle import critical_St, simulate, simulate_chain, simulate_chains, simulate_many
+from stokescradle.params import PRESETS, Physical
 
 NAN, INF = float("nan"), float("inf")
 SCENE = dict(St=8.0, h_min=0.05)
@@ -38,6 +39,40 @@ SCENE = dict(St=8.0, h_min=0.05)
     (lambda: simulate_many(St=[4.0, 5.0, 6.0], h_min=[0.05, 0.04]), ValueError, "St 3, h_min 2"),
     (lambda: simulate_many(St=np.full((2, 2), 5.0), h_min=0.05), ValueError, "St: an array of shape (2, 2)"),
     (lambda: simulate(St=8.0, h_min=0.05, hf23=1e-6), ValueError, "hf23 = 1e-06"),
+    # found by a fresh-clone audit: raw numpy or Python errors, or the wrong name, before
+    (lambda: simulate(**SCENE, max_events=2 ** 62), ValueError, "max_events = 4611686018427387904"),
+    (lambda: simulate(**SCENE, max_steps=10 ** 30), ValueError, "max_steps = 10000000000000000000000000"),
+    (lambda: simulate_chain(8.0, N=10 ** 6, h_min=0.05), ValueError, "N = 1000000 is out of range"),
+    (lambda: simulate_chain(8.0, N=0, h_min=0.05), ValueError, "N must be in [2, 1000]"),
+    (lambda: simulate_chain(8.0, radii=(1, 1e200, 1), h_min=0.05), ValueError, "radii[1] = 1e+200"),
+    (lambda: simulate_chain(8.0, radii=(1, 1, -INF), h_min=0.05), ValueError, "radii[2] = -inf"),
+    (lambda: simulate_chain(8.0, masses=(1, 1e-40, 1), h_min=0.05), ValueError, "masses[1] = 1e-40"),
+    (lambda: simulate_chain(8.0, N=3, h_min=0.05, e_dry=None), TypeError, "e_dry = None"),
+    (lambda: simulate_chain(8.0, N=3, h_min=0.05, Ca=None), TypeError, "Ca = None"),
+    (lambda: simulate_chains([8.0, 9.0], N=3, Pg=[5.0], e_dry=0.9), ValueError, "Pg: 1 values"),
+    (lambda: simulate_chains([8.0, 9.0], N=3, Pg=[5.0, 6.0, 7.0], e_dry=0.9), ValueError, "Pg: 3 values"),
+    (lambda: simulate_chains([8.0, 9.0], N=3, c_e=[], e_dry=0.9), ValueError, "c_e: 0 values"),
+    (lambda: simulate_many(St=8.0 + 1j, h_min=0.05), TypeError, "St = (8+1j) is not a real number"),
+    (lambda: simulate_many(St=None, h_min=0.05), TypeError, "St = None is not a number"),
+    (lambda: critical_St(0.0, 6.0, h_min=0.05), ValueError, "lo[0] = 0.0 is out of range"),
+    (lambda: critical_St([4.0, 4.0], [6.0, 6.0], h_min=[0.05] * 3), ValueError, "h_min: 3 values"),
+    (lambda: critical_St([4.0, 4.0], [6.0, 6.0], h_min=[[0.05, 0.05]]), ValueError, "h_min: 2 values in 2"),
+    (lambda: critical_St(4.0, 6.0, Pg_ref="x"), TypeError, "Pg_ref = 'x'"),
+    (lambda: critical_St(4.0, 6.0, Pg_ref=40.0, Pg=1.0), ValueError, "Pg/Pg_ref"),
+    (lambda: critical_St(4.0, 6.0, h_min=0.05, progress=True), TypeError, "progress: not a keyword of critical_St"),
+    (lambda: critical_St(4.0, 6.0, h_min=0.05, St=5.0), TypeError, "St: not a keyword of critical_St"),
+    (lambda: PRESETS["fig17-chrome"].at_St(-1.0), ValueError, "St = -1.0"),
+    (lambda: PRESETS["fig17-chrome"].at_St("3"), TypeError, "St = '3'"),
+    (lambda: PRESETS["sec63-donahue"].collision(criteria="roughness"), TypeError, "criteria = 'roughness'"),
+    (lambda: Physical(radius=1e300, density=2500.0, viscosity=0.01, h12_0=20e-6, h_b=1e-6, v1_0=0.5),
+     ValueError, "St = inf"),
+    (lambda: Physical(radius=1e300, mass=1.0, viscosity=0.01, h12_0=20e-6, h_b=1e-6), ValueError, "= 0 kg/m3"),
+    (lambda: Physical(radius=1e-3, density=2500.0, viscosity=0.01, h12_0=20e-6, h_b=1e-6, E=1e-300, nu=0.2),
+     ValueError, "t_h = inf"),
+    (lambda: Physical(radius=1e-3, density=2500.0, viscosity=0.01, h12_0=20e-6, h_b=1e-200), ValueError,
+     "p_d = inf"),
+    (lambda: Physical(radius=1e-3, density=2500.0, viscosity=0.01, h12_0=20e-6, h_b=1e-6, e_dry=0.0), ValueError,
+     "e_dry = 0.0"),
 ])
 def test_bad_input_is_one_line_naming_the_parameter_within_a_second(call, exc, named):
     t0 = time.perf_counter()
@@ -81,6 +116,9 @@ def _cli(*args):
       "--p-gt", "21e6", "--hf23", "2"], "--hf23"),
     (["--preset", "fig16-chrome", "--St", "3", "--Pg", "2"], "--Pg"),
     (["--St", "8", "--h-min", "0.05", "--rtol", "nan"], "rtol = nan"),
+    (["--radius", "1e300", "--density", "2500", "--viscosity", "0.01", "--h12-0", "20e-6", "--h-b", "1e-6",
+      "--v1-0", "0.5"], "St = inf"),
+    (["--preset", "fig17-chrome", "--St", "3", "--radius", "1e300"], "radius/mass"),
 ])
 def test_cli_refuses_what_it_would_ignore_or_misname(args, named):
     out = _cli(*args)
@@ -92,3 +130,11 @@ def test_cli_help_gives_units_and_ranges():
     text = _cli("--help").stdout
     for phrase in ("in (0, 1)", "in (0, 1]", "Pa s", "m/s", "kg", "> 0"):
         assert phrase in text
+
+
+def test_one_glued_flag_is_every_pairs():
+    """``glued`` as one flag for all pairs, as the Chain's other per-pair values (was a TypeError)."""
+    one, per = (simulate_chain(8.0, N=3, h_min=0.05, glued=g) for g in (False, (False, False)))
+    assert one.outcome == per.outcome and one.e == per.e
+    with pytest.raises(ValueError, match=r"glued\[0\]: a glued pair's spheres move as one"):
+        simulate_chain(8.0, N=3, h_min=0.05, glued=True)

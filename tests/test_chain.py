@@ -135,6 +135,20 @@ def test_reversing_a_chain_mirrors_the_result(sc):
     assert b.partition == tuple(sorted(tuple(sorted(N + 1 - i for i in grp)) for grp in a.partition))
 
 
+def test_contacts_at_one_instant_go_in_pair_order_the_limit_of_the_first_coming_first():
+    """A tie (docs/model.md, "Hard contacts"): the symmetric chain (1, 0, -1) reaches both contact
+    gaps at one t; taken lowest pair first, it equals the chain with sphere 1 faster by 1e-12, and
+    the chain with sphere 3 faster is its mirror image (e_dry < 1: the order decides)."""
+    kw = dict(St=8.0, N=3, h_min=0.05, e_dry=0.5)
+    tie = simulate_chain(**kw, velocities=(1, 0, -1))
+    first12 = simulate_chain(**kw, velocities=(1 + 1e-12, 0, -1))
+    first23 = simulate_chain(**kw, velocities=(1, 0, -1 - 1e-12))
+    contacts = [e for e in tie.events if e[2] == "contact"]
+    assert [e[1] for e in contacts[:2]] == ["12", "23"] and contacts[0][0] == contacts[1][0]
+    assert np.allclose(tie.e, first12.e, atol=1e-11) and np.allclose(tie.e, first23.e[::-1], atol=1e-11)
+    assert abs(tie.e[0] - tie.e[1]) > 0.1
+
+
 #: cradles whose inner pairs come to rest against glued blocks (docs/model.md, "A resting contact
 #: against a glued block"): they ended at max_events before that limit was taken
 BLOCKS = [dict(St=57.463163, h_min=0.05, e_dry=0.9, N=10), dict(St=3.162278, h_min=0.05, e_dry=0.9, N=7)]

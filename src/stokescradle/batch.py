@@ -93,12 +93,14 @@ def columns(kw: dict) -> dict:
     given", ``doublet`` booleans; a wrong type or shape is refused naming the keyword."""
     arrays = {}
     for k, v in kw.items():
+        if v is None and k not in ("h_min", "Pg", "c_e", "h23_0"):     # (those: None is "not given")
+            raise TypeError(f"{k} = None is not a number")
         raw = np.asarray(np.nan if v is None else v)
         if k == "doublet":
             if raw.dtype != bool:
                 raise TypeError(f"doublet = {v!r} is not a boolean (True or False), or an array of them")
-        elif raw.dtype == bool or not np.issubdtype(raw.dtype, np.number):
-            raise TypeError(f"{k} = {v!r} is not a number, or an array of numbers")
+        elif raw.dtype.kind not in "iuf":          # (bool and complex too)
+            raise TypeError(f"{k} = {v!r} is not a real number, or an array of them")
         if raw.ndim > 1:
             raise ValueError(f"{k}: an array of shape {raw.shape} is out of range: {k} must be a scalar or 1-D")
         arrays[k] = raw.astype(bool if k == "doublet" else float)
@@ -139,6 +141,10 @@ def simulate_chains(St, *, radii=None, masses=None, films=None, gaps=None, veloc
     m = St.size
     kw = dict(radii=radii, masses=masses, films=films, gaps=gaps, velocities=velocities, h_min=h_min,
               e_dry=e_dry, glued=glued, Ca=Ca)
+    for k, x in (("Pg", Pg), ("c_e", c_e)):
+        if x is not None and (np.ndim(x) > 1 or (np.ndim(x) == 1 and len(x) != m)):
+            raise ValueError(f"{k}: {np.size(x)} values is out of range: {k} must be one number, or one per "
+                             f"chain ({m})")
     per = lambda x, j: x[j] if x is not None and np.ndim(x) == 1 else x      # noqa: E731
     chains = []
     for j in range(m):

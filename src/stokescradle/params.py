@@ -24,6 +24,13 @@ from .validate import check, choice, count, finite, flag, number, positive
 METHODS = ("DOP54", "RK45", "DOP853", "Radau", "LSODA")
 
 
+#: the largest limits a run may be given: the event log holds max_events rows, and a run that
+#: passes validation must end in bounded time (some seconds per 1e6 steps)
+MAX_EVENTS, MAX_STEPS = 1_000_000, 100_000_000
+#: the longest chain: its logs hold 2 N columns per row
+MAX_N = 1000
+
+
 @dataclass(frozen=True)
 class Settings:
     """How a collision is computed; every field validated here, at the boundary.
@@ -32,7 +39,8 @@ class Settings:
     atol in (0, 0.01]); ``method``: the compiled Dormand-Prince 5(4) ("DOP54", the default) or, for
     comparison, a scipy OdeSolver; ``pairs``: the 1-D phases "exact" (closed forms and one
     quadrature) or "integrate"d like the coupled ones (comparison); ``t_max`` (> 0, may be inf),
-    ``max_events``, ``max_steps``: the limits beyond which a run is ``undetermined``; ``v_rest``
+    ``max_events`` (at most 1e6), ``max_steps`` (at most 1e8): the limits beyond which a run is
+    ``undetermined``; ``v_rest``
     (in [0, 0.1]): the approach speed below which a pushed-shut pair rests in contact
     (:mod:`stokescradle.machine`); ``max_step`` (> 0, may be inf) and ``first_step`` (None: scipy's
     choice) of the integrator.
@@ -59,8 +67,8 @@ class Settings:
         v_rest = finite("v_rest", self.v_rest)
         check("v_rest", v_rest, 0 <= v_rest <= 0.1, "in [0, 0.1]")
         values = dict(rtol=rtol, atol=atol, v_rest=v_rest, t_max=positive("t_max", self.t_max, True),
-                      max_events=count("max_events", self.max_events),
-                      max_steps=count("max_steps", self.max_steps),
+                      max_events=count("max_events", self.max_events, hi=MAX_EVENTS),
+                      max_steps=count("max_steps", self.max_steps, hi=MAX_STEPS),
                       max_step=positive("max_step", self.max_step, True),
                       first_step=None if self.first_step is None else positive("first_step", self.first_step))
         for k, v in values.items():
@@ -180,6 +188,8 @@ class Collision:
 def _sequence(name, value, size, default):
     """``value`` (None: ``default``; a scalar: repeated) as a tuple of ``size`` floats."""
     if value is None:
+        if not default:                 # no default: the keyword needs a value
+            raise TypeError(f"{name} = None is not a number")
         return tuple(default)
     if np.ndim(value) == 0:
         return (number(name, value),) * size
@@ -198,7 +208,7 @@ def _size(values: dict, N) -> int:
     """The number of spheres, from ``N`` or the length of any sequence given."""
     sizes = {}
     if N is not None:
-        sizes["N"] = count("N", N)
+        sizes["N"] = count("N", N, lo=2, hi=MAX_N)
     for k, v in values.items():
         if v is not None and np.ndim(v) == 1:
             sizes[k] = len(v) + (0 if k in _PER_SPHERE else 1)
@@ -209,19 +219,20 @@ def _size(values: dict, N) -> int:
             f"{k} {s - (0 if k in _PER_SPHERE or k == 'N' else 1)}" for k, s in sizes.items())
             + " (N spheres, N - 1 pairs)")
     n = next(iter(sizes.values()))
-    check("N", n, n >= 2, ">= 2 (a chain of spheres; the last may be a wall)")
+    check("N", n, 2 <= n <= MAX_N, f"in [2, {MAX_N}] (a chain of spheres; the last may be a wall)")
     return n
 
 
 @dataclass(frozen=True)
 class Chain:
-    """A chain of N >= 2 spheres in a line, dimensionless on the first pair's scales (§4),
+    """A chain of 2 <= N <= 1000 spheres in a line, dimensionless on the first pair's scales (§4),
     validated on construction.
 
     ``St`` > 0: the Stokes number m_12 V / (6 pi mu a_12**2) of the first pair (its reduced mass
     and radius; V the velocity scale, the first pair's initial closing speed with the default
     ``velocities``).  Per sphere (N values, relative to sphere 1, which is normalised to 1):
-    ``radii`` (default 1), ``masses`` (default radii**3: one density), ``velocities`` (in units of
+    ``radii`` (default 1; in [1e-100, 1e100], within RADIUS_SPAN of sphere 1's), ``masses``
+    (default radii**3: one density; within MASS_SPAN of sphere 1's), ``velocities`` (in units of
     V; default sphere 1 at 1, the others at rest).  The last sphere may be a plane wall: radius
     and mass inf.  Per pair (N - 1 values, or one for all): ``films`` the combined film thickness
     in units of the first pair's (films[0] = 1, default 1), ``gaps`` the initial solid gap
@@ -257,9 +268,10 @@ class Chain:
         n = N - 1
         St = number("St", self.St)
         check("St", St, St > 0 and math.isfinite(St), "> 0 and finite")
-        radii = _sequence("radii", self.radii, N, (1.0,) * N)
-        masses = _sequence("masses", self.masses, N, tuple(r ** 3 for r in radii))
-        _check_spheres(radii, masses)
+        radii = _check_sphere("radii", _sequence("radii", self.radii, N, (1.0,) * N), RADIUS_SPAN)
+        masses = _check_sphere("masses", _sequence("masses", self.masses, N, tuple(r ** 3 for r in radii)),
+                               MASS_SPAN)
+        _check_wall(radii, masses)
         radii, masses = tuple(r / radii[0] for r in radii), tuple(m / masses[0] for m in masses)
         films = _sequence("films", self.films, n, (1.0,) * n)
         for k, x in enumerate(films):
@@ -272,8 +284,8 @@ class Chain:
         e_dry = _sequence("e_dry", self.e_dry, n, ())
         for k, x in enumerate(e_dry):
             check(f"e_dry[{k}]" if np.ndim(self.e_dry) else "e_dry", x, 0 < x <= 1, "in (0, 1]")
-        glued = tuple(flag(f"glued[{k}]", g) for k, g in enumerate(self.glued)) if self.glued is not None \
-            else (False,) * n
+        glued = (False,) * n if self.glued is None else (flag("glued", self.glued),) * n \
+            if np.ndim(self.glued) == 0 else tuple(flag(f"glued[{k}]", g) for k, g in enumerate(self.glued))
         if len(glued) != n:
             raise ValueError(f"glued: {len(glued)} values is out of range: glued must have {n} (one per pair)")
         Ca = _sequence("Ca", self.Ca, n, ())
@@ -294,13 +306,28 @@ class Chain:
         return math.isinf(self.masses[-1])
 
 
-def _check_spheres(radii, masses):
+#: how far a sphere's radius and mass may stand from sphere 1's (ratios), so that the pairs'
+#: reduced radii and masses, their St and the momenta stay far inside the floats' range
+RADIUS_SPAN, MASS_SPAN = 1e12, 1e36
+
+
+def _check_sphere(name, xs, span):
+    """radii or masses: in [1e-100, 1e100] (so that radii**3 stays finite), within ``span`` of
+    sphere 1's (either way), inf for the last only."""
+    N = len(xs)
+    for k, x in enumerate(xs):
+        check(f"{name}[{k}]", x, x == math.inf or 1e-100 <= x <= 1e100,
+              "in [1e-100, 1e100] (any unit; inf for a wall, the last sphere only)")
+        if math.isinf(x) and k != N - 1:
+            raise ValueError(f"{name}[{k}] = inf is out of range: only the last sphere may be a wall")
+        if k > 0 and math.isfinite(x) and math.isfinite(xs[0]):
+            check(f"{name}[{k}]", x, 1.0 / span <= x / xs[0] <= span, f"within a factor {span:g} of {name}[0] = "
+                  f"{xs[0]!r} (inf for a wall)")
+    return xs
+
+
+def _check_wall(radii, masses):
     N = len(radii)
-    for name, xs in (("radii", radii), ("masses", masses)):
-        for k, x in enumerate(xs):
-            check(f"{name}[{k}]", x, x > 0 and not math.isnan(x), "> 0 (inf for a wall, the last sphere only)")
-            if math.isinf(x) and k != N - 1:
-                raise ValueError(f"{name}[{k}] = inf is out of range: only the last sphere may be a wall")
     if math.isinf(radii[-1]) != math.isinf(masses[-1]):
         raise ValueError(f"radii[{N - 1}]/masses[{N - 1}]: a wall has infinite radius and mass, a sphere "
                          "finite ones (give both inf, or neither)")
@@ -388,7 +415,30 @@ class Physical:
         if self.E is None and self.p_gt is None and self.h_b is None:
             raise ValueError("h_b/p_gt/E: give at least one rebound criterion (roughness h_b, "
                              "glass-transition pressure p_gt, or E and nu)")
+        check("e_dry", self.e_dry, 0 < finite("e_dry", self.e_dry) <= 1, "in (0, 1]")
         self._check_sizes()
+        self._check_groups()
+
+    def _check_groups(self):
+        """The groups of :meth:`collision` and :meth:`regime`, each finite and > 0 as a float (a
+        radius of 1e300 m overflows St), or refused by the parameters it is made of."""
+        groups = [("St", "radius, mass or density, viscosity, v1_0", lambda: self.St)]
+        if self.p_gt is not None:
+            groups.append(("Pg", "p_gt, h12_0, viscosity, radius, v1_0", lambda: self.Pg))
+        if self.sigma is not None:
+            groups.append(("Ca", "viscosity, radius, v1_0, sigma, theta, h12_0", lambda: self.Ca))
+        if self.E is not None:
+            groups += [("h_e", "E, nu, viscosity, radius, v1_0", lambda: self.h_e(self.v1_0)),
+                       ("t_h", "E, nu, density, radius, v1_0", lambda: report(self).t_h)]
+        groups.append(("p_d", "viscosity, radius, v1_0, h_b / E / p_gt", lambda: report(self).p_d))
+        for name, made_of, value in groups:
+            try:
+                x = float(value())
+            except (OverflowError, ZeroDivisionError):
+                x = math.inf
+            if not 0 < x < math.inf:
+                raise ValueError(f"{made_of}: {name} = {x!r} is out of range: {name} must be > 0 and finite "
+                                 "as a float")
 
     def _check_sizes(self):
         """The refusals of the class docstring: sizes no sphere and film can have."""
@@ -396,7 +446,10 @@ class Physical:
             v = getattr(self, k)
             if v is not None:
                 check(k, v, v < self.radius, f"< radius = {self.radius!r} m: a film thicker than the sphere")
-        rho = self.rho_s
+        try:
+            rho = self.rho_s
+        except OverflowError:           # radius**3 beyond the floats: a density of 0
+            rho = 0.0
         if not 1.2 <= rho <= 23000.0:
             name = "density" if self.density is not None else "radius/mass: the density mass / (4/3 pi radius^3)"
             raise ValueError(f"{name} = {rho:.3g} kg/m3 is out of range: it must be in [1.2, 23000] (air to "
@@ -461,6 +514,8 @@ class Physical:
         ``capillary`` adds the bridges at :attr:`Ca` (sigma needed)."""
         if flag("capillary", capillary) and self.sigma is None:
             raise ValueError("sigma: capillary=True needs the surface tension sigma (N/m)")
+        if isinstance(criteria, str) or not all(isinstance(c, str) for c in np.atleast_1d(criteria)):
+            raise TypeError(f"criteria = {criteria!r} is not a tuple of names ('roughness', 'glass', 'ehd')")
         unknown = set(criteria) - {"roughness", "glass", "ehd"}
         if unknown:
             raise ValueError(f"criteria = {sorted(unknown)!r} is out of range: criteria must be among "
@@ -480,7 +535,7 @@ class Physical:
 
     def at_St(self, St: float) -> "Physical":
         """The same spheres and liquid with v1_0 chosen so that the Stokes number is ``St``."""
-        return replace(self, v1_0=self.v1_0 * St / self.St)
+        return replace(self, v1_0=self.v1_0 * positive("St", St) / self.St)
 
     def regime(self, warn: bool = True) -> Regime:
         """The paper's groups for these spheres and liquid (:mod:`stokescradle.regime`); with

@@ -8,6 +8,8 @@ resolution.  The label is the outcome, and for sweeps also whether the 1-2 pair 
 """
 from __future__ import annotations
 
+import inspect
+
 import numpy as np
 import pandas as pd
 
@@ -96,7 +98,7 @@ def critical_St(lo, hi, St_rtol=1e-6, by="outcome", scan=32, **kw):
         raise ValueError(f"lo/hi: bracket {int(same[0])} is empty (lo = hi = {lo[same[0]]})")
     lo, hi = np.minimum(lo, hi), np.maximum(lo, hi)
     n, m = lo.size, scan + 2
-    kw = {k: (np.broadcast_to(v, (n,)).copy() if np.ndim(v) else v) for k, v in kw.items()}
+    kw = _keywords(kw, n)
     grid = lo[:, None] * (hi / lo)[:, None] ** (np.arange(m) / (m - 1))
     grid[:, -1] = hi
     labels = LABELS[by](_many(grid.ravel(), {k: (np.repeat(v, m) if np.ndim(v) else v)
@@ -110,6 +112,28 @@ def critical_St(lo, hi, St_rtol=1e-6, by="outcome", scan=32, **kw):
     return pd.DataFrame(dict(bracket=i, St=St, below=la, above=lb))
 
 
+def _keywords(kw, n):
+    """critical_St's keywords for :func:`stokescradle.simulate_many`, each a scalar or one value
+    per bracket (then broadcast to the n brackets); ``Pg_ref`` a positive number (or one each)."""
+    taken = set(inspect.signature(simulate_many).parameters) - {"St", "progress"} | {"Pg_ref"}
+    for k in kw:
+        if k not in taken:
+            raise TypeError(f"{k}: not a keyword of critical_St (St is scanned, progress follows the size; "
+                            f"the others: {', '.join(sorted(taken))})")
+    if "Pg_ref" in kw and kw.get("Pg") is not None:
+        raise ValueError("Pg/Pg_ref: give Pg (fixed) or Pg_ref (Pg = Pg_ref / St), not both")
+    out = {}
+    for k, v in kw.items():
+        if np.ndim(v) and not (np.ndim(v) == 1 and len(v) in (1, n)):
+            raise ValueError(f"{k}: {np.size(v)} values in {np.ndim(v)} dimensions is out of range: {k} must be "
+                             f"a scalar or one per bracket ({n})")
+        out[k] = np.broadcast_to(v, (n,)).copy() if np.ndim(v) else v
+    if "Pg_ref" in out:
+        ref = _bracket_end("Pg_ref", out["Pg_ref"])
+        out["Pg_ref"] = ref if np.ndim(out["Pg_ref"]) else float(ref[0])
+    return out
+
+
 def _bracket_end(name, v):
     a = np.atleast_1d(np.asarray(v))
     if a.ndim != 1 or a.dtype.kind not in "iuf":
@@ -117,7 +141,8 @@ def _bracket_end(name, v):
     a = a.astype(float)
     bad = np.nonzero(~(np.isfinite(a) & (a > 0)))[0]
     if bad.size:
-        raise ValueError(f"{name}[{int(bad[0])}] = {a[bad[0]]!r} is out of range: {name} must be > 0 and finite")
+        raise ValueError(f"{name}[{int(bad[0])}] = {float(a[bad[0]])!r} is out of range: {name} must be > 0 "
+                         "and finite")
     return a
 
 

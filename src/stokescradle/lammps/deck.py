@@ -68,8 +68,7 @@ class Numerics:
     check_every: int = 100
 
     def __post_init__(self):
-        n = count("steps_per_contact", self.steps_per_contact)
-        check("steps_per_contact", n, 10 <= n <= 10_000, "in [10, 10000]")
+        n = count("steps_per_contact", self.steps_per_contact, lo=10, hi=10_000)
         overlap = number("overlap", self.overlap)
         check("overlap", overlap, 0 < overlap <= 0.5, "in (0, 0.5] (a fraction of h_min)")
         v_rest = number("v_rest", self.v_rest)
