@@ -19,6 +19,7 @@ configfile: "config/config.yaml"
 # and after the schema, the package's own checks refuse both, naming the key path.
 refuse_config(config_check.non_finite, config)
 validate(config, "workflow/schemas/config.schema.yaml")
+refuse_config(config_check.ranges, config)
 refuse_config(config_check.check_scenes, config)
 
 

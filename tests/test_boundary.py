@@ -2,6 +2,7 @@
 and its range (within a second, never a hang), or a certified result: one case per row of the
 inputs that once slipped through (numerics, types, brackets, arrays, the CLI, valid inputs that
 ended undetermined)."""
+import os
 import subprocess
 import sys
 import time
@@ -73,6 +74,12 @@ SCENE = dict(St=8.0, h_min=0.05)
      "p_d = inf"),
     (lambda: Physical(radius=1e-3, density=2500.0, viscosity=0.01, h12_0=20e-6, h_b=1e-6, e_dry=0.0), ValueError,
      "e_dry = 0.0"),
+    # a film of 1e14 ran St 0.5 to RNC (the isolated pair's FA; 1e12: undetermined), so bounded
+    (lambda: simulate(St=0.5, h_min=0.05, hf23=1e14), ValueError, "hf23 = 100000000000000.0 is out of range"),
+    (lambda: simulate(St=0.5, h_min=0.05, d23=1e14), ValueError, "d23 = 100000000000000.0 is out of range"),
+    (lambda: simulate(St=0.5, h_min=0.05, h23_0=1e14), ValueError, "h23_0 = 100000000000000.0 is out of range"),
+    (lambda: simulate_chain(8.0, films=(1, 1e300), h_min=0.05), ValueError, "films[1] = 1e+300"),
+    (lambda: simulate_chain(8.0, gaps=(1, 1e300), h_min=0.05), ValueError, "gaps[1] = 1e+300"),
 ])
 def test_bad_input_is_one_line_naming_the_parameter_within_a_second(call, exc, named):
     t0 = time.perf_counter()
@@ -138,3 +145,46 @@ def test_one_glued_flag_is_every_pairs():
     assert one.outcome == per.outcome and one.e == per.e
     with pytest.raises(ValueError, match=r"glued\[0\]: a glued pair's spheres move as one"):
         simulate_chain(8.0, N=3, h_min=0.05, glued=True)
+
+
+@pytest.mark.parametrize("hf23", [1e2, 1e4, 1e6])
+def test_a_thick_far_film_leaves_the_isolated_pair(hf23):
+    """Up to the bound on hf23 the 1-2 pair collides as if alone: FA without contact at St 0.5,
+    RNC with the pair's own e at St 8 ((5.11): e12_s 0.521310)."""
+    slow, fast = (simulate(St=St, h_min=0.05, e_dry=0.9, hf23=hf23, record=False) for St in (0.5, 8.0))
+    assert (slow.outcome, slow.n_contacts, slow.reason) == ("FA", 0, "certified")
+    assert (fast.outcome, fast.n_contacts) == ("RNC", 1) and fast.e12_s == pytest.approx(0.521310, abs=1e-6)
+
+
+def _run(*args):
+    return subprocess.run([sys.executable, "-m", "stokescradle", *args], capture_output=True, text=True,
+                          timeout=300)
+
+
+def test_out_is_a_regular_file_never_a_device_replaced(tmp_path):
+    """``--out`` is checked before the work: a device or directory is refused (the rename of the
+    atomic write once replaced /dev/null with a table), a missing directory named, a symlink
+    written through to its target, and a user's own ``<out>.tmp`` left alone."""
+    table = ["table", "--h-min", "0.05", "--e-dry", "0.9", "--n", "3", "--out"]
+    for out, named in (("/dev/null", "must be a regular file's path"), (str(tmp_path), "regular file"),
+                       (str(tmp_path / "no" / "t.csv"), "does not exist")):
+        r = _run(*table, out)
+        assert r.returncode == 2 and named in r.stderr and len(r.stderr.strip().splitlines()) == 1
+    assert not os.path.isfile("/dev/null")
+    real, link, mine = tmp_path / "real.csv", tmp_path / "link.csv", tmp_path / "keep.csv.tmp"
+    real.write_text("")
+    link.symlink_to(real)
+    mine.write_text("mine")
+    assert _run(*table, str(link)).returncode == 0 and _run(*table, str(tmp_path / "keep.csv")).returncode == 0
+    assert link.is_symlink() and real.read_text().startswith("# stokescradle") and mine.read_text() == "mine"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["keep.csv", "keep.csv.tmp", "link.csv", "real.csv"]
+
+
+@pytest.mark.parametrize("args", [["--h-min", "1e-300"], ["--overlap", "1e-300"], ["--velocities", "1e300,0,0"],
+                                  ["--Ca", "1e-300"]])
+def test_a_deck_that_would_hold_inf_is_refused(args, tmp_path):
+    out = tmp_path / "d.in"
+    base = ["lammps", "deck", "--St", "8", "--N", "3", "--law", "paper", "--out", str(out)]
+    r = _run(*base, *(["--h-min", "0.05"] if args[0] != "--h-min" else []), *args)
+    assert r.returncode == 2 and "is out of range" in r.stderr and len(r.stderr.strip().splitlines()) == 1
+    assert not out.exists()

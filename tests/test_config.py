@@ -3,6 +3,7 @@ and a kind of figure without a key it needs is refused before anything runs."""
 import copy
 import os
 import pathlib
+import re
 import subprocess
 
 import pytest
@@ -171,3 +172,43 @@ def test_what_only_the_lammps_decks_refuse_is_refused_before_a_run(change, match
     change(cfg)
     with pytest.raises(ValueError, match=match):
         check_scenes(cfg)
+
+
+@pytest.mark.parametrize("text, message", [
+    ("figures: {fig14: {St: {start: 10.0, stop: 3.0, num: 61}}}",
+     "figures.fig14.St.start = 10.0 is out of range: figures.fig14.St.start must be < figures.fig14.St.stop = 3.0"),
+    ("figures: {fig10: {St_over_St_s: {start: -1.0, stop: 10.0, num: 400}}}",
+     "figures.fig10.St_over_St_s.start = -1.0 is out of range: figures.fig10.St_over_St_s.start must be > 0"),
+    ("figures: {fig11: {St_over_St_s: {start: 0.0, stop: 10.0, num: 400, scale: log}}}",
+     "figures.fig11.St_over_St_s.start = 0.0 is out of range"),
+    ("chains: {wall: {St: {start: 0.0, stop: 100.0, num: 50}}}", "chains.wall.St.start = 0.0 is out of range"),
+])
+def test_a_grid_that_runs_backwards_or_through_zero_is_refused_by_its_key_path(text, message):
+    """(These once ran: a reversed map's segments had St_lo > St_hi, fig10 from -1 failed mid-run
+    on a complex number, fig11 wrote NaN, the wall study on a geometric sequence through 0.)"""
+    cfg = _edited(text)
+    validate(copy.deepcopy(cfg), SCHEMA)
+    with pytest.raises(ValueError) as err:
+        config_check.ranges(cfg)
+    assert str(err.value).startswith(message)
+
+
+@pytest.mark.parametrize("text, named", [
+    ("figures: {fig10: {St_over_St_s: {start: 0.1, stop: 10.0, num: 1000000000}}}",
+     "1000000000 is greater than the maximum of 100000"),
+    ("figures: {fig03: {t_max: 1.0e+300}}", "1e+300 is greater than the maximum of 10000"),
+])
+def test_a_grid_or_run_too_large_for_the_machine_is_refused_by_the_schema(text, named):
+    with pytest.raises(WorkflowError, match=re.escape(named)):
+        validate(_edited(text), SCHEMA)
+
+
+def test_a_key_given_twice_in_the_config_is_refused_with_its_line(tmp_path):
+    """YAML keeps the last of two equal keys: the workflow's loader refuses the pair instead."""
+    namespace = {"Path": pathlib.Path, "WorkflowError": WorkflowError}     # as the Snakefile has them
+    exec(compile((ROOT / "workflow/rules/common.smk").read_text(), "common.smk", "exec"), namespace)
+    twice = tmp_path / "config.yaml"
+    twice.write_text("figures:\n  fig05:\n    xtol: 0.5\n    xtol: 1.0e-4\n")
+    with pytest.raises(WorkflowError, match=r"config.yaml, line 4, column 5: found duplicate key 'xtol'"):
+        namespace["load_yaml"](str(twice))
+    assert namespace["load_yaml"](str(ROOT / "config/config.yaml")) == CONFIG

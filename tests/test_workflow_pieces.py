@@ -73,14 +73,16 @@ def test_failed_write_leaves_no_file(tmp_path):
     assert not target.exists() and not list(tmp_path.iterdir())
 
 
-def test_chunked_map_equals_unchunked_byte_for_byte(tmp_path):
+@pytest.mark.parametrize("n", [3, 5])
+def test_chunked_map_equals_unchunked_byte_for_byte(tmp_path, n):
+    """Also with more chunks than the map's three intervals (empty chunks: once object columns)."""
     cfg = dict(CONFIG["figures"]["fig14"])
     cfg.update(St=dict(start=4.0, stop=7.0, num=4), y=dict(name="d23", start=0.0, stop=3.0, num=4), xtol=1e-3)
     whole = [tmp_path / f"w.{x}" for x in ("csv", "json", "pdf")]
     write_figure("fig14", cfg, CONFIG["solver"], figures.table(cfg, CONFIG["solver"]), *map(str, whole))
-    parts = [tmp_path / f"p{k}.csv" for k in range(3)]
+    parts = [tmp_path / f"p{k}.csv" for k in range(n)]
     for k, p in enumerate(parts):
-        write_csv(figures.table(cfg, CONFIG["solver"], part=(k, 3)), str(p))
+        write_csv(figures.table(cfg, CONFIG["solver"], part=(k, n)), str(p))
     gathered = [tmp_path / f"g.{x}" for x in ("csv", "json", "pdf")]
     write_figure("fig14", cfg, CONFIG["solver"], gather_segments(list(map(str, parts)), cfg), *map(str, gathered))
     assert whole[0].read_bytes() == gathered[0].read_bytes()

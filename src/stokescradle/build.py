@@ -12,9 +12,11 @@ from .plotting import draw
 from .scenes import sort_segments
 
 def gather_segments(parts, cfg):
-    """An outcome map's table from its chunk CSVs (the gather of a scatter)."""
-    return sort_segments(pd.concat([pd.read_csv(p, keep_default_na=False) for p in parts],
-                                   ignore_index=True), cfg)
+    """An outcome map's table from its chunk CSVs (the gather of a scatter).  A chunk with no
+    rows (more chunks than intervals) is left out: read back, its columns have no type, which
+    would make the float columns objects and change the CSV's bytes."""
+    frames = [pd.read_csv(p, keep_default_na=False) for p in parts]
+    return sort_segments(pd.concat([f for f in frames if len(f)] or frames[:1], ignore_index=True), cfg)
 
 
 def write_figure(fig, cfg, solver, df, csv_path, json_path, pdf_path):

@@ -6,7 +6,7 @@ SI units:       simulate --radius 0.0127 --mass 0.0656 --viscosity 5.1 --h12-0 1
 A preset:       simulate --preset fig17-chrome --St 3   (presets: stokescradle.PRESETS)
 For DEM codes:  table --h-min 0.05 --e-dry 0.9 [--Ca 4] --out wet_restitution.csv
 LAMMPS plugin:  lammps build [--force]   (prints the path of pair_style wet/davis's library)
-LAMMPS input:   lammps deck --St 8 --h-min 0.05 --e-dry 0.9 [--N 5 --radii 1,0.5,... --law stock] --out in.wet
+LAMMPS input:   lammps deck --St 8 --N 3 --h-min 0.05 --e-dry 0.9 [--radii 1,0.5,1 --law stock] --out in.wet
 SI output:      simulate --preset fig17-chrome --St 3 --si   (times in s, velocities in m/s, the regime)
 Bad input prints one line naming the parameter and exits with status 2.  With SI input each
 assumption of the paper that fails (stokescradle.regime) is one "warning:" line on stderr.  When
@@ -166,8 +166,9 @@ def _deck_parser(lm_sub):
 
 def _table(a) -> int:
     from .dem_table import fit_lines, fits, table, to_csv
-    from .io import write_text
+    from .io import output_path, write_text
 
+    output_path(a.out, "--out")                                 # before the work
     fitted = fits(a.h_min, a.e_dry, a.St_min, a.St_max, a.n, a.Ca)     # first: its checks are quick
     df = table(a.h_min, a.e_dry, a.hf23, a.St_min, a.St_max, a.n, a.Ca)
     write_text(to_csv(df, a.h_min, a.e_dry, a.hf23, fitted, a.Ca), a.out)
@@ -189,10 +190,11 @@ def _lammps(a) -> int:
 
 
 def _deck(a) -> int:
-    from .io import write_text
+    from .io import output_path, write_text
     from .lammps import build, deck
     from .params import Chain
 
+    output_path(a.out, "--out")
     chain = Chain(St=a.St, N=a.N, **{k: getattr(a, k) for k in _CHAIN if getattr(a, k) is not None})
     numerics = deck.Numerics(steps_per_contact=a.steps_per_contact, overlap=a.overlap)
     deck.supported(chain, a.law, a.inner)                   # refused before anything is built

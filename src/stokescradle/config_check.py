@@ -28,6 +28,27 @@ def non_finite(obj, path="config"):
         finite(path, obj)
 
 
+def ranges(obj, path="config"):
+    """Every grid of a schema-valid config (a mapping of start, stop, num) increasing, from a
+    start > 0 on a log scale or for a Stokes number (St, St_over_St_s), so that no grid runs
+    backwards or through zero; refused by its key path."""
+    if isinstance(obj, list):
+        for i, v in enumerate(obj):
+            ranges(v, f"{path}[{i}]")
+    if not isinstance(obj, dict):
+        return
+    if {"start", "stop", "num"} <= set(obj):
+        name = path.rsplit(".", 1)[-1]
+        if not obj["start"] < obj["stop"]:
+            raise ValueError(f"{path}.start = {obj['start']!r} is out of range: {path}.start must be < "
+                             f"{path}.stop = {obj['stop']!r}")
+        if (obj.get("scale") == "log" or name.startswith("St")) and not obj["start"] > 0:
+            raise ValueError(f"{path}.start = {obj['start']!r} is out of range: {path}.start must be > 0 "
+                             "(a Stokes number, or a log scale)")
+    for k, v in obj.items():
+        ranges(v, k if path == "config" else f"{path}.{k}")
+
+
 def collisions(path, scene, solver, St=None, y_name=None, ys=(None,), y_path=None):
     """Build the Collision of ``scene`` at every St of ``St`` (None: the scene's own St) and every
     value of the map's other parameter ``y_name`` in ``ys``, as the run will; the first one

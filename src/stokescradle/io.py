@@ -15,11 +15,29 @@ import warnings
 import pandas as pd
 
 
+def output_path(path, name="out"):
+    """``path`` as an output file: a regular file or none yet, in a directory that exists (a
+    symlink is written through, to its target).  Checked before any work, so that a bad path
+    costs nothing; a device or directory is refused, never replaced by the rename below."""
+    if not isinstance(path, (str, os.PathLike)) or not str(path):
+        raise TypeError(f"{name} = {path!r} is not a file path")
+    real = os.path.realpath(path)
+    if os.path.exists(real) and not os.path.isfile(real):
+        raise ValueError(f"{name} = {str(path)!r} is out of range: {name} must be a regular file's path "
+                         "(a device or directory is not replaced)")
+    folder = os.path.dirname(real)
+    if not os.path.isdir(folder):
+        raise ValueError(f"{name} = {str(path)!r} is out of range: its directory {folder!r} does not exist")
+    return real
+
+
 def _atomic(path, write):
-    tmp = f"{path}.tmp"
+    real = output_path(path)
+    # a name of this process's own beside the target (never a user's file), renamed over it
+    tmp = os.path.join(os.path.dirname(real), f".{os.path.basename(real)}.{os.getpid()}.tmp")
     try:
         write(tmp)
-        os.replace(tmp, path)
+        os.replace(tmp, real)
     finally:
         if os.path.exists(tmp):
             os.remove(tmp)

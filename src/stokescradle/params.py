@@ -29,6 +29,11 @@ METHODS = ("DOP54", "RK45", "DOP853", "Radau", "LSODA")
 MAX_EVENTS, MAX_STEPS = 1_000_000, 100_000_000
 #: the longest chain: its logs hold 2 N columns per row
 MAX_N = 1000
+#: the thickest film and the widest air gap on the first film's scale: a gap of 1e12 holds its
+#: changes of order 1 to 1e-4 only, and at a film of 1e14 a collision ran to a wrong label
+#: (St 0.5, h_min 0.05: RNC for FA); within these bounds the labels are those of the isolated
+#: pairs they tend to (tests/test_boundary.py)
+MAX_FILM, MAX_GAP = 1e6, 1e9
 
 
 @dataclass(frozen=True)
@@ -119,10 +124,11 @@ def check_collisions(St, e_dry, h_min, Pg, c_e, hf23, d23, h23_0, doublet, Ca, r
         for name, values, g in (("Pg", Pg, given[1]), ("c_e", c_e, given[2])):
             fail(name, g & ~((values > 0) & np.isfinite(values)), values, "> 0 and finite")
         fail("Ca", ~(Ca > 0), Ca, "> 0 (inf: no capillary force)")
-        fail("hf23", ~(hf23 > 0) | ~np.isfinite(hf23), hf23, "> 0 and finite")
-        fail("d23", ~(d23 >= 0) | ~np.isfinite(d23), d23, ">= 0 and finite")
+        fail("hf23", ~((hf23 > 0) & (hf23 <= MAX_FILM)), hf23, f"in (0, {MAX_FILM:g}]")
+        fail("d23", ~((d23 >= 0) & (d23 <= MAX_GAP)), d23, f"in [0, {MAX_GAP:g}]")
         own = ~np.isnan(h23_0)
-        fail("h23_0", own & (~(h23_0 > 0) | ~np.isfinite(h23_0)), h23_0, "> 0 and finite")
+        fail("h23_0", own & ~((h23_0 > 0) & (h23_0 <= MAX_GAP + MAX_FILM)), h23_0,
+             f"in (0, {MAX_GAP + MAX_FILM:g}]")
         gap = np.where(own, h23_0, d23 + hf23)
         low = given[0] & ~doublet & ~(gap > h_min)
         if np.any(low):
@@ -141,8 +147,8 @@ class Collision:
     in (0, 1) (roughness, Eq. 6.2), ``Pg`` > 0 (glass transition, Eq. 6.7: contact where
     v / h**2 >= Pg inside the film; Pg <= 1 means contact at once, where the 1-2 films touch at
     t = 0) or ``c_e`` > 0 (elastohydrodynamic, Eq. 6.3), or several with ``rebound="largest"``
-    (the largest critical gap applies, §6.3); ``hf23`` > 0 the combined 2-3 film; ``d23`` >= 0 the
-    air gap and ``h23_0`` > 0 the initial 2-3 gap (default d23 + hf23, Eq. 2.5d), which must
+    (the largest critical gap applies, §6.3); ``hf23`` in (0, 1e6] the combined 2-3 film; ``d23`` in
+    [0, 1e9] the air gap and ``h23_0`` > 0 the initial 2-3 gap (default d23 + hf23, Eq. 2.5d), which must
     exceed h_min unless ``doublet`` (the glued 2-3 pair of §6.4).  ``Ca`` > 0: the modified
     capillary number 3 mu a* v1_0 / (sigma h12_0) of §2, §6.1 (inf, the default: no capillary
     force, the paper's model); a finite Ca adds each pair's bridge, a constant attraction of
@@ -275,7 +281,7 @@ class Chain:
         radii, masses = tuple(r / radii[0] for r in radii), tuple(m / masses[0] for m in masses)
         films = _sequence("films", self.films, n, (1.0,) * n)
         for k, x in enumerate(films):
-            check(f"films[{k}]", x, x > 0 and math.isfinite(x), "> 0 and finite")
+            check(f"films[{k}]", x, 1.0 / MAX_FILM <= x <= MAX_FILM, f"in [{1 / MAX_FILM:g}, {MAX_FILM:g}]")
         check("films[0]", films[0], films[0] == 1.0, "1: lengths are in units of the first pair's film")
         gaps = _sequence("gaps", self.gaps, n, films)
         velocities = _sequence("velocities", self.velocities, N, (1.0,) + (0.0,) * n)
@@ -347,7 +353,7 @@ def _check_criteria(h_min, Pg, c_e, rebound, per_pair):
 
 def _check_gaps(gaps, h_min, glued, velocities):
     for k, (g, glue) in enumerate(zip(gaps, glued)):
-        check(f"gaps[{k}]", g, g > 0 and math.isfinite(g), "> 0 and finite")
+        check(f"gaps[{k}]", g, 0 < g <= MAX_GAP + MAX_FILM, f"in (0, {MAX_GAP + MAX_FILM:g}]")
         if h_min is not None and not glue and not g > h_min[k]:
             raise ValueError(f"gaps[{k}] = {g!r} is out of range: gaps[{k}] must be > h_min = {h_min[k]!r}: "
                              "the pair would start past its contact gap (or glue it)")

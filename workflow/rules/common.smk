@@ -9,11 +9,28 @@ import ast
 import yaml
 
 
+class _UniqueKeys(yaml.SafeLoader):
+    """yaml.safe_load's loader, but a key given twice in one mapping is an error (YAML itself
+    keeps the last one, so a stray second key would silently win)."""
+
+    def construct_mapping(self, node, deep=False):
+        seen = set()
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=deep)
+            if key in seen:
+                raise yaml.constructor.ConstructorError(
+                    None, None, f"found duplicate key {key!r}", key_node.start_mark
+                )
+            seen.add(key)
+        return super().construct_mapping(node, deep=deep)
+
+
 def load_yaml(path):
-    """A YAML file of the workflow; a syntax error names the file, line and column."""
+    """A YAML file of the workflow; a syntax error or a duplicate key names the file, line and
+    column."""
     try:
         with open(path) as fh:
-            return yaml.safe_load(fh)
+            return yaml.load(fh, Loader=_UniqueKeys)
     except yaml.YAMLError as err:
         mark = getattr(err, "problem_mark", None)
         where = (

@@ -14,7 +14,7 @@ definitions:
     properties:
       start: {type: number}
       stop: {type: number}
-      num: {type: integer, minimum: 2}
+      num: {type: integer, minimum: 2, maximum: 100000}
       scale: {enum: [linear, log]}
   scene:
     type: object
@@ -63,7 +63,7 @@ definitions:
     properties:
       kind: {const: gaptime}
       caption: {$ref: "#/definitions/caption"}
-      t_max: {type: number, exclusiveMinimum: 0}
+      t_max: {type: number, exclusiveMinimum: 0, maximum: 10000}
       scenes: {type: array, minItems: 1, items: {$ref: "#/definitions/scene"}}
   restitution:
     type: object
@@ -97,7 +97,7 @@ definitions:
           name: {enum: [h_min, d23, hf23]}
           start: {type: number, minimum: 0}
           stop: {type: number, exclusiveMinimum: 0}
-          num: {type: integer, minimum: 2}
+          num: {type: integer, minimum: 2, maximum: 100000}
       scene: {$ref: "#/definitions/scene"}
   closed_times:
     type: object

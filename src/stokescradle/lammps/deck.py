@@ -165,10 +165,28 @@ def layout(chain, numerics: Numerics) -> dict:
     mu = g["m"][0] / (6.0 * np.pi * g["a"][0] ** 2 * chain.St)
     sigma, pull = bridges.pulls(chain, R, g["a"], mu, unit)
     x = np.concatenate([[0.0], np.cumsum(R[:-1] + R[1:] + bridges.start_gaps(gaps, films, pull) * unit)])
-    v_ref = np.hypot(max(1.0, float(u.max() - u.min())), np.sqrt(2.0 * pull * (hf - h_min) / g["m"]))
-    kn, dt = contact(g["m"], h_min, e, numerics.overlap, v_ref, numerics.steps_per_contact)
-    return dict(R=R, M=M, x=x, u=u, hf=hf, h_min=h_min, m=g["m"], kn=kn, e=e, mu=mu, unit=unit, dt=dt,
-                sigma=sigma, pull=pull)
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):     # refused just below instead
+        v_ref = np.hypot(max(1.0, float(u.max() - u.min())), np.sqrt(2.0 * pull * (hf - h_min) / g["m"]))
+        kn, dt = contact(g["m"], h_min, e, numerics.overlap, v_ref, numerics.steps_per_contact)
+    return _checked(dict(R=R, M=M, x=x, u=u, hf=hf, h_min=h_min, m=g["m"], kn=kn, e=e, mu=mu, unit=unit, dt=dt,
+                         sigma=sigma, pull=pull))
+
+
+def _checked(lay):
+    """``lay`` if every number of it is finite (and positive, but for the speeds, positions and
+    bridges, which may be 0): a deck with inf, nan or a zero step would not run.  The bridges'
+    energy scale pull^2 / (2 kn) (their held-cluster barrier, :mod:`.bridges`) too."""
+    with np.errstate(over="ignore"):
+        energy = np.asarray(lay["pull"], float) ** 2 / (2.0 * np.asarray(lay["kn"], float))
+    for k, v in dict(lay, energy=energy).items():
+        v = np.atleast_1d(np.asarray(v, float))
+        zero_ok = k in ("x", "sigma", "pull", "energy")
+        ok = np.isfinite(v) & (True if k == "u" else (v >= 0.0) if zero_ok else (v > 0.0))
+        if not np.all(ok):
+            raise ValueError(f"St/h_min/films/gaps/velocities/Ca/overlap: the deck's {k} = {float(v[~ok][0])!r} is "
+                             "out of range: it must be finite (and > 0) as a float; the chain's scales are too "
+                             "far apart for one deck")
+    return lay
 
 
 def number_text(x) -> str:
