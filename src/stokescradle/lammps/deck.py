@@ -90,8 +90,8 @@ def calibrated_inner(h_min) -> float:
     the stock law dissipates more than the paper's whatever its cut-offs."""
     St_c = float(pw.St_c(h_min))
     if St_c <= 1.0:
-        raise ValueError(f"h_min = {h_min!r} is out of range: the calibrated stock law needs h_min < 0.0997024 "
-                         f"(St_c(h_min) = {St_c:.6g} <= 1, the least the stock law can dissipate)")
+        raise ValueError(f"h_min = {float(h_min):.12g} is out of range: the calibrated stock law needs "
+                         f"h_min < 0.0997024 (St_c(h_min) = {St_c:.6g} <= 1, the least the stock law can dissipate)")
     return math.exp(1.0 - St_c)
 
 
