@@ -17,7 +17,7 @@ import numpy as np
 import pandas as pd
 
 from . import runner
-from .params import Chain, Settings, check_collisions
+from .params import CRITERIA, Chain, Settings, check_collisions
 from .result import pair_names, partition, sphere_velocities
 from .state import ST_CERTIFIED
 from .validate import choice, count, flag
@@ -93,7 +93,7 @@ def columns(kw: dict) -> dict:
     given", ``doublet`` booleans; a wrong type or shape is refused naming the keyword."""
     arrays = {}
     for k, v in kw.items():
-        if v is None and k not in ("h_min", "Pg", "c_e", "h23_0"):     # (those: None is "not given")
+        if v is None and k not in CRITERIA + ("h23_0",):          # (those: None is "not given")
             raise TypeError(f"{k} = None is not a number")
         raw = np.asarray(np.nan if v is None else v)
         if k == "doublet":
